@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(gaitforge VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(GAITFORGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GAITFORGE_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(GAITFORGE_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Recorded rcssserver3d byte streams and the paper live beside the repository.
+set(GAITFORGE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared reference folder (fixtures, spec, paper)")
+set(GAITFORGE_FIXTURES_DIR "${GAITFORGE_SHARED_DIR}/fixtures/rcssserver3d-0.7.3")
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(GAITFORGE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(GTest REQUIRED)
+if(GAITFORGE_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+
+enable_testing()
+
+add_subdirectory(nao)
+add_subdirectory(protocol)
+add_subdirectory(sim)
+add_subdirectory(server)
+add_subdirectory(agent)
+add_subdirectory(ga)
+add_subdirectory(tests)

@@ -1,0 +1,4 @@
+add_library(gaitforge_nao
+  src/joints.cpp
+)
+target_include_directories(gaitforge_nao PUBLIC include)
