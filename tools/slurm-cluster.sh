@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# A throw-away single-node Slurm cluster for the tests, started as root without systemd.
+#   tools/slurm-cluster.sh start DIR   writes DIR/slurm.conf, starts munged, slurmctld, slurmd;
+#                                      prints `export SLURM_CONF=DIR/slurm.conf` on success
+#   tools/slurm-cluster.sh stop DIR    stops them by PID and removes DIR
+# Everything (munge key and socket, state, logs, PIDs) lives in DIR.
+set -euo pipefail
+cmd=${1:?start|stop}; dir=${2:?DIR}
+
+stop() {
+  for d in slurmd slurmctld munged; do
+    if [ -f "$dir/$d.pid" ]; then
+      pid=$(cat "$dir/$d.pid")
+      kill "$pid" 2>/dev/null || true
+      for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+      kill -9 "$pid" 2>/dev/null || true
+    fi
+  done
+  rm -rf "$dir"
+}
+
+wait_for() {  # wait_for SECONDS COMMAND...
+  local t=$1; shift
+  for _ in $(seq $((t * 10))); do "$@" >/dev/null 2>&1 && return 0; sleep 0.1; done
+  return 1
+}
+
+start() {
+  for b in munged slurmctld slurmd sbatch squeue scancel sinfo; do
+    command -v "$b" >/dev/null || { echo "slurm-cluster: $b not installed (apt-get install slurm-wlm munge)" >&2; exit 2; }
+  done
+  mkdir -p "$dir"/{munge,state,spool,log}
+  chmod 0755 "$dir" "$dir/munge"
+  dd if=/dev/urandom of="$dir/munge/munge.key" bs=1024 count=1 status=none
+  chmod 0400 "$dir/munge/munge.key"
+  munged --force --key-file="$dir/munge/munge.key" --socket="$dir/munge/munge.socket" \
+    --pid-file="$dir/munged.pid" --log-file="$dir/log/munged.log" --seed-file="$dir/munge/seed"
+  host=$(hostname -s); cpus=$(nproc)
+  mem=$(awk '/MemTotal/ {print int($2/1024*0.8)}' /proc/meminfo)
+  cat >"$dir/slurm.conf" <<CONF
+ClusterName=gaitforge
+SlurmctldHost=$host(127.0.0.1)
+SlurmUser=root
+SlurmdUser=root
+SlurmctldPort=$((20000 + RANDOM % 20000))
+SlurmdPort=$((40001 + RANDOM % 20000))
+AuthType=auth/munge
+AuthInfo=socket=$dir/munge/munge.socket
+CredType=cred/munge
+StateSaveLocation=$dir/state
+SlurmdSpoolDir=$dir/spool
+SlurmctldPidFile=$dir/slurmctld.pid
+SlurmdPidFile=$dir/slurmd.pid
+SlurmctldLogFile=$dir/log/slurmctld.log
+SlurmdLogFile=$dir/log/slurmd.log
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+SwitchType=switch/none
+MpiDefault=none
+ReturnToService=2
+SchedulerType=sched/backfill
+SchedulerParameters=batch_sched_delay=0,sched_min_interval=0
+SelectType=select/cons_tres
+SelectTypeParameters=CR_Core
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+KillWait=2
+MinJobAge=2
+InactiveLimit=0
+SlurmctldTimeout=30
+SlurmdTimeout=30
+MessageTimeout=10
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem State=UNKNOWN
+PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
+CONF
+  export SLURM_CONF="$dir/slurm.conf"
+  slurmctld -i -f "$SLURM_CONF"
+  slurmd -f "$SLURM_CONF"
+  if ! wait_for 20 sh -c 'sinfo -h -o %t | grep -qE "^(idle|mix|alloc)"'; then
+    echo "slurm-cluster: the node did not come up; logs in $dir/log" >&2
+    tail -5 "$dir"/log/*.log >&2 || true
+    exit 1
+  fi
+  echo "export SLURM_CONF=$SLURM_CONF"
+}
+
+case $cmd in
+  start) start ;;
+  stop) stop ;;
+  *) echo "usage: $0 start|stop DIR" >&2; exit 2 ;;
+esac
