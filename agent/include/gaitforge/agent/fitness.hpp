@@ -1,0 +1,48 @@
+// The paper's fitness (Eq. 8, 9): dBall + theta, plus a penalty when the trial ends in a fall.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+
+#include <Eigen/Core>
+
+#include "gaitforge/agent/result.hpp"
+
+namespace gaitforge::agent {
+
+// Eq. 9 over the gait cycles: theta = sqrt(sum (x_i - mean x)^2 + ... y ... + ... z ...) / N, with
+// the gyro readings in rad/s. Accumulated with Welford's update, so it is exact for long runs.
+class OscillationMeter {
+ public:
+  void add_deg_s(const Eigen::Vector3d& gyro_deg_s);
+  std::size_t cycles() const { return count_; }
+  double theta_rad_s() const;  // 0 before the first reading
+
+ private:
+  std::size_t count_ = 0;
+  Eigen::Vector3d mean_rad_s_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d squared_deviation_sum_ = Eigen::Vector3d::Zero();
+};
+
+// A fall: the torso's up axis more than 60 deg from vertical, or the torso centre below 0.2 m.
+inline constexpr double kFallTiltDeg = 60.0;
+inline constexpr double kFallHeightM = 0.2;
+bool has_fallen(const Eigen::Vector3d& torso_up_axis, double torso_height_m);
+
+struct TrialOutcome {
+  double fitness = 0.0;
+  double d_ball_m = 0.0;     // horizontal torso centre -> ball centre at the end or the fall
+  double theta_rad_s = 0.0;  // Eq. 9 over the gait cycles
+  bool fell = false;
+  double fell_at_s = -1.0;   // seconds after the trial start (placement) of the fall; -1: no fall
+  double distance_m = 0.0;   // horizontal torso displacement over the gait phase
+  double speed_m_s = 0.0;    // distance_m / gait seconds
+  double sim_time_s = 0.0;   // simulated seconds from placement to the end (ramp + gait)
+};
+
+double paper_fitness(double d_ball_m, double theta_rad_s, bool fell, double fall_penalty);
+
+// TOML, written to a temporary file beside `path` and renamed over it.
+Result<bool> write_fitness_file(const std::filesystem::path& path, const TrialOutcome& outcome);
+
+}  // namespace gaitforge::agent

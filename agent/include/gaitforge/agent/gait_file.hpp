@@ -1,0 +1,43 @@
+// Gait and params files (TOML): the paper's [genes] or a general [gait], plus [trial] and
+// [control]. One format for configs/gaits/*.toml and the GA's params files.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string_view>
+
+#include "gaitforge/agent/fourier_gait.hpp"
+#include "gaitforge/agent/result.hpp"
+
+namespace gaitforge::agent {
+
+// Where the robot starts, where the ball lies, how long the trial runs (ARCHITECTURE.md).
+struct TrialSettings {
+  double length_s = 10.0;  // simulated seconds of gait after the ramp
+  double ramp_s = 1.0;     // start pose -> gait pose at t = 0
+  double start_x_m = -13.0;
+  double start_y_m = 0.0;
+  double start_yaw_deg = 0.0;  // 0 faces global +x, counter-clockwise seen from above
+  double ball_x_m = 2.0;
+  double ball_y_m = 0.0;
+  double fall_penalty = 10.0;  // added to the fitness of a trial that ends in a fall
+  std::uint64_t seed = 0;
+};
+
+// The joint controller's settings (see agent/README.md for the law).
+struct ControlSettings {
+  double gain_per_cycle = 0.5;    // share of the predicted error removed per cycle, (0, 1]
+  double limit_margin_deg = 1.0;  // targets stay this far inside each joint's stops
+};
+
+struct GaitFile {
+  FourierGait gait;
+  TrialSettings trial;
+  ControlSettings control;
+};
+
+// `source_name` names the text in error messages (normally its path).
+Result<GaitFile> parse_gait_file(std::string_view text, std::string_view source_name);
+Result<GaitFile> load_gait_file(const std::filesystem::path& path);
+
+}  // namespace gaitforge::agent

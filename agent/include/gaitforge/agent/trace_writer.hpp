@@ -1,0 +1,48 @@
+// The per-cycle trace (--trace-out, CSV): time, torso pose, centre of mass, feet, gyro, and the
+// commanded and measured angle of every joint. Read by tools/plot_trace.py (the paper's Fig. 4, 5).
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <string_view>
+
+#include <Eigen/Core>
+
+#include "gaitforge/agent/ground_truth.hpp"
+#include "gaitforge/agent/joint_angles.hpp"
+#include "gaitforge/agent/result.hpp"
+
+namespace gaitforge::agent {
+
+struct TraceRow {
+  double sim_time_s = 0.0;    // the percept's (time (now ...))
+  double trial_time_s = -1.0; // seconds since placement; -1 before the trial started
+  std::string_view phase;     // setup, ramp, gait, done
+  const GroundTruth* truth = nullptr;  // the latest monitor frame, if any
+  Eigen::Vector3d gyro_deg_s = Eigen::Vector3d::Zero();
+  const JointAngles* target_deg = nullptr;    // nullptr: no target this cycle (empty cells)
+  const JointAngles* measured_deg = nullptr;
+  const JointVelocities* velocity_rad_s = nullptr;
+};
+
+class TraceWriter {
+ public:
+  static Result<TraceWriter> open(const std::filesystem::path& path, int robot_type);
+  TraceWriter(TraceWriter&&) = default;
+  TraceWriter& operator=(TraceWriter&&) = default;
+
+  void write(const TraceRow& row);
+  // Flushes; an error names the file.
+  Result<bool> close();
+
+ private:
+  TraceWriter(std::filesystem::path path, std::ofstream out, int robot_type);
+
+  std::filesystem::path path_;
+  std::ofstream out_;
+  int robot_type_;
+  std::string line_;
+};
+
+}  // namespace gaitforge::agent

@@ -1,0 +1,69 @@
+#include "gaitforge/agent/fitness.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+#include <system_error>
+
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+namespace gaitforge::agent {
+
+void OscillationMeter::add_deg_s(const Eigen::Vector3d& gyro_deg_s) {
+  const Eigen::Vector3d sample = gyro_deg_s * (std::numbers::pi / 180.0);
+  ++count_;
+  const Eigen::Vector3d delta = sample - mean_rad_s_;
+  mean_rad_s_ += delta / static_cast<double>(count_);
+  squared_deviation_sum_ += delta.cwiseProduct(sample - mean_rad_s_);
+}
+
+double OscillationMeter::theta_rad_s() const {
+  if (count_ == 0) return 0.0;
+  return std::sqrt(squared_deviation_sum_.sum()) / static_cast<double>(count_);
+}
+
+bool has_fallen(const Eigen::Vector3d& torso_up_axis, double torso_height_m) {
+  const double norm = torso_up_axis.norm();
+  if (!(norm > 0.0) || !std::isfinite(torso_height_m)) return true;
+  const double cos_tilt = torso_up_axis.z() / norm;
+  return cos_tilt < std::cos(kFallTiltDeg * std::numbers::pi / 180.0) || torso_height_m < kFallHeightM;
+}
+
+double paper_fitness(double d_ball_m, double theta_rad_s, bool fell, double fall_penalty) {
+  return d_ball_m + theta_rad_s + (fell ? fall_penalty : 0.0);
+}
+
+Result<bool> write_fitness_file(const std::filesystem::path& path, const TrialOutcome& outcome) {
+  std::filesystem::path temporary = path;
+  temporary += fmt::format(".tmp{}", static_cast<long>(::getpid()));
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) return Error{fmt::format("{}: cannot write the fitness file", temporary.string())};
+    out << fmt::format(
+        "# gaitforge-agent trial result: fitness = d_ball_m + theta_rad_s (+ fall_penalty if fell)\n"
+        "fitness = {:.17g}\n"
+        "d_ball_m = {:.17g}\n"
+        "theta_rad_s = {:.17g}\n"
+        "fell = {}\n"
+        "fell_at_s = {:.17g}\n"
+        "distance_m = {:.17g}\n"
+        "speed_m_s = {:.17g}\n"
+        "sim_time_s = {:.17g}\n",
+        outcome.fitness, outcome.d_ball_m, outcome.theta_rad_s, outcome.fell ? "true" : "false",
+        outcome.fell_at_s, outcome.distance_m, outcome.speed_m_s, outcome.sim_time_s);
+    out.flush();
+    if (!out) return Error{fmt::format("{}: write failed", temporary.string())};
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::filesystem::remove(temporary, error);
+    return Error{fmt::format("{}: cannot rename the fitness file into place: {}", path.string(), error.message())};
+  }
+  return true;
+}
+
+}  // namespace gaitforge::agent
