@@ -1,1 +1,14 @@
-# Filled in by the server work.
+# gaitforge_server: game state, referee, sessions and the cycle loop; gaitforge-server: the program.
+add_library(gaitforge_server STATIC
+  src/beam.cpp
+  src/command_line.cpp
+  src/config_file.cpp
+  src/game.cpp
+  src/play_mode.cpp
+  src/roster.cpp
+)
+target_include_directories(gaitforge_server PUBLIC include)
+target_compile_definitions(gaitforge_server PRIVATE GAITFORGE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(gaitforge_server
+  PUBLIC gaitforge_protocol gaitforge_sim gaitforge_nao Eigen3::Eigen Boost::boost spdlog::spdlog fmt::fmt
+  PRIVATE CLI11::CLI11 tomlplusplus::tomlplusplus Threads::Threads)

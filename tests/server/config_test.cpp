@@ -1,0 +1,109 @@
+#include "gaitforge/server/command_line.hpp"
+#include "gaitforge/server/config_file.hpp"
+
+#include <gtest/gtest.h>
+
+namespace gaitforge::server {
+namespace {
+
+TEST(ConfigFile, SetsEverySection) {
+  Settings settings;
+  const auto error = apply_config_text(R"(
+[noise]
+beam_xy_m = 0
+[senses]
+mypos = true
+ballpos = true
+[rules]
+referee = false
+half_time_s = 600
+[field]
+length_m = 9
+[limits]
+sync_timeout_s = 2.5
+max_frame_bytes = 4096
+)", "t.toml", settings);
+  ASSERT_FALSE(error.has_value()) << *error;
+  EXPECT_EQ(settings.noise.beam_noise_xy_m, 0.0);
+  EXPECT_TRUE(settings.senses.my_pos);
+  EXPECT_FALSE(settings.senses.my_orien);
+  EXPECT_TRUE(settings.senses.ball_pos);
+  EXPECT_FALSE(settings.rules.referee);
+  EXPECT_EQ(settings.rules.half_time_s, 600.0);
+  EXPECT_EQ(settings.field.length_m, 9.0);
+  EXPECT_EQ(settings.timing.sync_timeout_s, 2.5);
+  EXPECT_EQ(settings.network.max_frame_bytes, 4096u);
+}
+
+TEST(ConfigFile, ErrorsNameFileLineAndKey) {
+  Settings settings;
+  auto error = apply_config_text("[rules]\n\nreferee = 3\n", "s.toml", settings);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(*error, "s.toml:3: [rules] referee: expected true or false");
+  error = apply_config_text("[noise]\nbeam_xy = 0.1\n", "s.toml", settings);
+  EXPECT_EQ(*error, "s.toml:2: [noise] beam_xy: unknown key");
+  error = apply_config_text("[nois]\nbeam_xy_m = 0.1\n", "s.toml", settings);
+  EXPECT_EQ(*error, "s.toml:1: unknown section [nois]");
+  error = apply_config_text("[field]\nlength_m = \n", "s.toml", settings);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(error->rfind("s.toml:2:", 0), 0u) << *error;
+}
+
+TEST(ConfigFile, TheShippedDefaultFileIsValidAndHoldsTheDefaults) {
+  Settings settings;
+  const auto error = apply_config_file(GAITFORGE_SOURCE_DIR "/configs/server/default.toml", settings);
+  ASSERT_FALSE(error.has_value()) << *error;
+  const Settings defaults;
+  EXPECT_EQ(settings.rules.half_time_s, defaults.rules.half_time_s);
+  EXPECT_EQ(settings.noise.beam_noise_angle_deg, defaults.noise.beam_noise_angle_deg);
+  EXPECT_EQ(settings.field.width_m, defaults.field.width_m);
+}
+
+Settings parse(std::vector<const char*> args) {
+  args.insert(args.begin(), "gaitforge-server");
+  auto parsed = parse_command_line(static_cast<int>(args.size()), args.data());
+  EXPECT_TRUE(std::holds_alternative<Settings>(parsed));
+  return std::holds_alternative<Settings>(parsed) ? std::get<Settings>(parsed) : Settings{};
+}
+
+TEST(CommandLine, DefaultsAreTheRealServers) {
+  const Settings s = parse({});
+  EXPECT_EQ(s.network.agent_port, 3100);
+  EXPECT_EQ(s.network.monitor_port, 3200);
+  EXPECT_EQ(s.network.bind_address, "127.0.0.1");
+  EXPECT_FALSE(s.timing.sync);
+  EXPECT_TRUE(s.timing.realtime);
+  EXPECT_FALSE(s.log.quiet);
+}
+
+TEST(CommandLine, SyncImpliesNoPacingUnlessAskedAndIsQuiet) {
+  Settings s = parse({"--sync", "--agent-port", "0", "--server-port", "0", "--seed", "7"});
+  EXPECT_TRUE(s.timing.sync);
+  EXPECT_FALSE(s.timing.realtime);
+  EXPECT_TRUE(s.log.quiet);
+  EXPECT_EQ(s.network.agent_port, 0);
+  EXPECT_EQ(s.seed, 7u);
+  s = parse({"--sync", "--realtime", "--verbose"});
+  EXPECT_TRUE(s.timing.realtime);
+  EXPECT_FALSE(s.log.quiet);
+  s = parse({"--no-realtime", "--no-referee", "--max-time", "12.5"});
+  EXPECT_FALSE(s.timing.realtime);
+  EXPECT_FALSE(s.rules.referee);
+  EXPECT_TRUE(s.rules.self_collision_freeze);
+  EXPECT_EQ(s.timing.max_time_s, 12.5);
+}
+
+TEST(CommandLine, BadFlagsAndVersionExitEarly) {
+  const char* bad[] = {"gaitforge-server", "--agent-port", "hello"};
+  auto parsed = parse_command_line(3, bad);
+  ASSERT_TRUE(std::holds_alternative<EarlyExit>(parsed));
+  EXPECT_NE(std::get<EarlyExit>(parsed).exit_code, 0);
+  const char* version[] = {"gaitforge-server", "--version"};
+  parsed = parse_command_line(2, version);
+  ASSERT_TRUE(std::holds_alternative<EarlyExit>(parsed));
+  EXPECT_EQ(std::get<EarlyExit>(parsed).exit_code, 0);
+  EXPECT_NE(std::get<EarlyExit>(parsed).text.find("gaitforge-server"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gaitforge::server
