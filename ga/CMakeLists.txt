@@ -1,1 +1,30 @@
-# Filled in by the ga work.
+# gaitforge_ga: genomes, the paper's GA, the file loop and the processes it runs.
+add_library(gaitforge_ga
+  src/algorithm_factory.cpp
+  src/checkpoint.cpp
+  src/command_template.cpp
+  src/config.cpp
+  src/coordinator.cpp
+  src/fitness_file.cpp
+  src/journal.cpp
+  src/local_executor.cpp
+  src/number_text.cpp
+  src/operators.cpp
+  src/paper_ga.cpp
+  src/params_file.cpp
+  src/process.cpp
+  src/progress.cpp
+  src/results.cpp
+  src/rng.cpp
+  src/run_folder.cpp
+  src/self_path.cpp
+  src/stop_signal.cpp
+  src/trial_runner.cpp)
+target_include_directories(gaitforge_ga PUBLIC include)
+target_link_libraries(gaitforge_ga PUBLIC tomlplusplus::tomlplusplus PRIVATE fmt::fmt)
+
+add_executable(gaitforge-evolve app/evolve_main.cpp)
+target_link_libraries(gaitforge-evolve PRIVATE gaitforge_ga CLI11::CLI11 fmt::fmt)
+
+add_executable(gaitforge-trial app/trial_main.cpp)
+target_link_libraries(gaitforge-trial PRIVATE gaitforge_ga CLI11::CLI11 fmt::fmt)

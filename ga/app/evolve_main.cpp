@@ -1,0 +1,118 @@
+// gaitforge-evolve: batch evolution of a gait through the file loop (ga/README.md).
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "gaitforge/ga/algorithm_factory.hpp"
+#include "gaitforge/ga/config.hpp"
+#include "gaitforge/ga/coordinator.hpp"
+#include "gaitforge/ga/local_executor.hpp"
+#include "gaitforge/ga/operators.hpp"
+#include "gaitforge/ga/params_file.hpp"
+#include "gaitforge/ga/self_path.hpp"
+#include "gaitforge/ga/stop_signal.hpp"
+
+namespace {
+
+using namespace gaitforge::ga;
+
+struct Options {
+  std::string config;
+  std::string out;
+  std::string resume;
+  std::size_t workers = 0;
+  RunOverrides overrides;
+};
+
+// A new run folder: the config as given and the overrides beside it.
+Status create_run_folder(const Options& options, const RunFolder& folder) {
+  std::error_code error;
+  if (std::filesystem::exists(folder.root / "config.toml")) {
+    return Error{folder.root.string() + " already holds a run; continue it with --resume " + folder.root.string()};
+  }
+  std::filesystem::create_directories(folder.root, error);
+  if (error) return Error{"cannot create " + folder.root.string() + ": " + error.message()};
+  std::filesystem::copy_file(options.config, folder.config(), error);
+  if (error) return Error{"cannot copy " + options.config + ": " + error.message()};
+  return write_file_atomically(folder.overrides(), overrides_to_toml(options.overrides));
+}
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "gaitforge-evolve: %s\n", message.c_str());
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  CLI::App app{"Evolves a gait with the paper's GA through the file loop (params file in, fitness file out)."};
+  auto* config = app.add_option("--config", options.config, "run configuration (configs/ga/paper.toml)");
+  auto* out = app.add_option("--out", options.out, "run folder to create");
+  auto* resume = app.add_option("--resume", options.resume, "continue the run in this folder");
+  app.add_option("--workers", options.workers, "evaluations at once (default: [evaluation] workers, else one per core)");
+  auto* seed = app.add_option("--seed", options.overrides.seed, "GA and simulator seed");
+  auto* population = app.add_option("--population", options.overrides.population, "population size");
+  auto* generations = app.add_option("--generations", options.overrides.generations, "generations to run (the initial one included)");
+  auto* trial = app.add_option("--trial", options.overrides.trial_length_s, "trial length_s in seconds");
+  config->needs(out);
+  out->needs(config);
+  resume->excludes(config)->excludes(out)->excludes(seed)->excludes(population)->excludes(generations)->excludes(trial);
+  CLI11_PARSE(app, argc, argv);
+  if (options.resume.empty() && options.config.empty()) return fail("give --config FILE --out RUN_DIR, or --resume RUN_DIR");
+
+  const bool resuming = !options.resume.empty();
+  const RunFolder folder{resuming ? options.resume : options.out};
+  if (resuming) {
+    if (!std::filesystem::exists(folder.config())) return fail(folder.root.string() + " holds no run (no config.toml)");
+    auto stored = load_overrides(folder.overrides());
+    if (!stored) return fail(stored.error().message);
+    options.overrides = *stored;
+  } else {
+    // Read the config before creating anything, so a bad file leaves no folder behind.
+    if (auto checked = load_run_config(options.config); !checked) return fail(checked.error().message);
+    if (Status s = create_run_folder(options, folder); !s) return fail(s.error().message);
+  }
+  auto run_config = load_run_config(folder.config());
+  if (!run_config) return fail(run_config.error().message);
+  if (Status s = apply_overrides(*run_config, options.overrides); !s) return fail(s.error().message);
+
+  const RunConfig& cfg = *run_config;
+  const GenerationPlan plan = plan_generation(cfg.ga.population, cfg.ga.elite_count, cfg.ga.crossover_fraction);
+  if (plan.elites < cfg.ga.elite_count) {
+    std::fprintf(stderr, "gaitforge-evolve: warning: elite_count %zu needs a larger population; using %zu elites\n",
+                 cfg.ga.elite_count, plan.elites);
+  }
+  std::size_t workers = options.workers ? options.workers : cfg.evaluation.workers;
+  if (workers == 0) workers = std::max(1u, std::thread::hardware_concurrency());
+
+  auto algorithm = make_algorithm(cfg);
+  if (!algorithm) return fail(algorithm.error().message);
+  install_stop_handlers();
+  LocalExecutor executor({workers, cfg.evaluation.timeout_s, cfg.evaluation.retries}, stop_requested);
+  Progress progress(stdout, ::isatty(STDOUT_FILENO) != 0, cfg.stop.generations);
+  progress.message(fmt::format("{} {}: {} genes, population {} ({} elites, {} crossover, {} mutation), {} generations, "
+                               "seed {}, {} workers",
+                               resuming ? "resuming" : "run", folder.root.string(), cfg.genes.size(), cfg.ga.population,
+                               plan.elites, plan.crossover, plan.mutation, cfg.stop.generations, cfg.seed, workers));
+
+  const CoordinatorContext context{cfg, folder, **algorithm, executor, progress, stop_requested, own_executable_dir()};
+  auto result = evolve(context);
+  if (!result) return fail(result.error().message);
+
+  std::printf("stopped: %s after %zu generations\n", std::string(describe(result->reason)).c_str(), result->generations);
+  if (std::ifstream table{folder.best_table()}) std::cout << "\n" << table.rdbuf() << "\n";
+  std::printf("gait file: %s\nplot: /usr/bin/python3 tools/plot_fitness.py %s\n", folder.best_gait().c_str(),
+              folder.root.c_str());
+  if (result->reason == StopReason::interrupted) {
+    std::printf("continue with: gaitforge-evolve --resume %s\n", folder.root.c_str());
+    return 128 + stop_signal_number();
+  }
+  return 0;
+}

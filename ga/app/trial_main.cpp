@@ -1,0 +1,43 @@
+// gaitforge-trial: one evaluation as one command (ARCHITECTURE.md "One evaluation is one command").
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "gaitforge/ga/self_path.hpp"
+#include "gaitforge/ga/stop_signal.hpp"
+#include "gaitforge/ga/trial_runner.hpp"
+
+int main(int argc, char** argv) {
+  using namespace gaitforge::ga;
+  TrialRequest request;
+  const std::filesystem::path here = own_executable_dir();
+  request.server = here / "gaitforge-server";
+  request.agent = here / "gaitforge-agent";
+  std::string params, fitness, trace, server, agent;
+
+  CLI::App app{"Runs one trial: a sync-mode gaitforge-server on free ports and gaitforge-agent against it."};
+  app.add_option("--params", params, "params file ([genes] and [trial])")->required();
+  app.add_option("--fitness-out", fitness, "fitness file the agent writes")->required();
+  app.add_option("--trace-out", trace, "trace file the agent writes");
+  app.add_option("--seed", request.seed, "simulator seed");
+  app.add_option("--server", server, "server program (default: gaitforge-server beside this program)");
+  app.add_option("--agent", agent, "agent program (default: gaitforge-agent beside this program)");
+  app.add_option("--timeout", request.timeout_s, "seconds the agent may take")->check(CLI::PositiveNumber);
+  app.add_option("--startup-timeout", request.startup_timeout_s, "seconds until the server prints its ports")
+      ->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+
+  request.params = params;
+  request.fitness_out = fitness;
+  request.trace_out = trace;
+  if (!server.empty()) request.server = server;
+  if (!agent.empty()) request.agent = agent;
+
+  install_stop_handlers();
+  const Status result = run_trial(request, stop_requested);
+  if (!result) {
+    std::fprintf(stderr, "gaitforge-trial: %s\n", result.error().message.c_str());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,23 @@
+// The layout of a run folder (ga/README.md).
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+
+namespace gaitforge::ga {
+
+struct RunFolder {
+  std::filesystem::path root;
+
+  std::filesystem::path config() const { return root / "config.toml"; }
+  std::filesystem::path overrides() const { return root / "overrides.toml"; }
+  std::filesystem::path checkpoint() const { return root / "checkpoint.toml"; }
+  std::filesystem::path journal() const { return root / "evaluations.csv"; }
+  std::filesystem::path generations() const { return root / "generations.csv"; }
+  std::filesystem::path best_gait() const { return root / "best.toml"; }
+  std::filesystem::path best_table() const { return root / "best.md"; }
+  std::filesystem::path generation_dir(std::size_t generation) const;
+  std::filesystem::path individual_dir(std::size_t generation, std::size_t individual) const;
+};
+
+}  // namespace gaitforge::ga

@@ -1,0 +1,313 @@
+#include "gaitforge/ga/config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "gaitforge/ga/command_template.hpp"
+
+namespace gaitforge::ga {
+namespace {
+
+// Reads one file's tables and turns every problem into "file:line:col: key 'x.y': what".
+class ConfigReader {
+ public:
+  explicit ConfigReader(std::string_view source) : source_(source) {}
+
+  Error at(const toml::source_region& where, std::string_view key, std::string_view what) const {
+    return Error{fmt::format("{}:{}:{}: key '{}': {}", source_, where.begin.line, where.begin.column, key, what)};
+  }
+
+  // A missing optional key leaves `out` as it is.
+  template <class Number>
+  Status number(const toml::table& table, std::string_view section, std::string_view key, Number& out,
+                double min, double max) const {
+    const toml::node* node = table.get(key);
+    if (!node) return success();
+    const std::string name = fmt::format("{}.{}", section, key);
+    std::optional<double> value;
+    if constexpr (std::is_integral_v<Number>) {
+      if (const auto integer = node->value_exact<std::int64_t>()) value = static_cast<double>(*integer);
+      if (!value) return at(node->source(), name, "must be an integer");
+    } else {
+      value = node->value<double>();
+      if (!value || !node->is_number()) return at(node->source(), name, "must be a number");
+    }
+    if (!(*value >= min && *value <= max)) {
+      return at(node->source(), name, fmt::format("must be within [{}, {}], is {}", min, max, *value));
+    }
+    out = static_cast<Number>(*value);
+    return success();
+  }
+
+  Status string(const toml::table& table, std::string_view section, std::string_view key, std::string& out) const {
+    const toml::node* node = table.get(key);
+    if (!node) return success();
+    const auto value = node->value_exact<std::string>();
+    if (!value) return at(node->source(), fmt::format("{}.{}", section, key), "must be a string");
+    out = *value;
+    return success();
+  }
+
+  Status choice(const toml::table& table, std::string_view section, std::string_view key,
+                std::initializer_list<std::string_view> allowed, std::string& out) const {
+    if (Status read = string(table, section, key, out); !read) return read;
+    if (std::find(allowed.begin(), allowed.end(), out) != allowed.end()) return success();
+    std::string list;
+    for (std::string_view option : allowed) list += (list.empty() ? "" : ", ") + std::string(option);
+    return at(table.get(key)->source(), fmt::format("{}.{}", section, key), fmt::format("must be one of: {}", list));
+  }
+
+  Status only_known(const toml::table& table, std::string_view section, std::initializer_list<std::string_view> known) const {
+    for (const auto& [key, node] : table) {
+      if (std::find(known.begin(), known.end(), key.str()) == known.end()) {
+        return at(key.source(), section.empty() ? std::string(key.str()) : fmt::format("{}.{}", section, key.str()), "unknown key");
+      }
+    }
+    return success();
+  }
+
+  Expected<const toml::table*> section(const toml::table& root, std::string_view key, bool required) const {
+    const toml::node* node = root.get(key);
+    if (!node) {
+      if (required) return Error{fmt::format("{}: table [{}] missing", source_, key)};
+      return static_cast<const toml::table*>(nullptr);
+    }
+    if (!node->is_table()) return at(node->source(), key, "must be a table");
+    return node->as_table();
+  }
+
+  Expected<std::vector<std::string>> strings(const toml::node& node, std::string_view name) const {
+    const toml::array* array = node.as_array();
+    if (!array) return at(node.source(), name, "must be an array of strings");
+    std::vector<std::string> out;
+    for (const toml::node& item : *array) {
+      const auto text = item.value_exact<std::string>();
+      if (!text) return at(item.source(), name, "must be an array of strings");
+      out.push_back(*text);
+    }
+    return out;
+  }
+
+  std::string_view source() const { return source_; }
+
+ private:
+  std::string source_;
+};
+
+Status read_ga(const ConfigReader& reader, const toml::table& ga, RunConfig& config) {
+  if (Status s = reader.only_known(ga, "ga", {"algorithm", "seed", "population", "elite_count", "crossover_fraction",
+                                              "mutation_rate", "scaling", "selection", "crossover", "mutation"});
+      !s) {
+    return s;
+  }
+  std::string ignored;
+  std::string scaling = "rank";
+  Status steps[] = {
+      reader.choice(ga, "ga", "algorithm", {"paper-ga"}, config.algorithm),
+      reader.number(ga, "ga", "seed", config.seed, 0, 9.0e15),
+      reader.number(ga, "ga", "population", config.ga.population, 2, 1e7),
+      reader.number(ga, "ga", "elite_count", config.ga.elite_count, 0, 1e7),
+      reader.number(ga, "ga", "crossover_fraction", config.ga.crossover_fraction, 0, 1),
+      reader.number(ga, "ga", "mutation_rate", config.ga.mutation_rate, 0, 1),
+      reader.choice(ga, "ga", "scaling", {"rank", "linear"}, scaling),
+      // The paper's operators, named so the file reads as the paper's settings.
+      reader.choice(ga, "ga", "selection", {"roulette"}, ignored),
+      reader.choice(ga, "ga", "crossover", {"scattered"}, ignored),
+      reader.choice(ga, "ga", "mutation", {"uniform"}, ignored),
+  };
+  for (Status& step : steps) {
+    if (!step) return step;
+  }
+  config.ga.scaling = scaling == "rank" ? Scaling::rank : Scaling::linear;
+  return success();
+}
+
+Status read_stop(const ConfigReader& reader, const toml::table& stop, RunConfig& config) {
+  if (Status s = reader.only_known(stop, "stop", {"generations", "fitness_goal", "stall_generations", "stall_tolerance", "max_wall_s"}); !s) {
+    return s;
+  }
+  double goal = 0;
+  Status steps[] = {
+      reader.number(stop, "stop", "generations", config.stop.generations, 1, 1e9),
+      reader.number(stop, "stop", "fitness_goal", goal, -1e300, 1e300),
+      reader.number(stop, "stop", "stall_generations", config.stop.stall_generations, 0, 1e9),
+      reader.number(stop, "stop", "stall_tolerance", config.stop.stall_tolerance, 0, 1e300),
+      reader.number(stop, "stop", "max_wall_s", config.stop.max_wall_s, 0, 1e12),
+  };
+  for (Status& step : steps) {
+    if (!step) return step;
+  }
+  if (stop.contains("fitness_goal")) config.stop.fitness_goal = goal;
+  return success();
+}
+
+Status read_genes(const ConfigReader& reader, const toml::table& genes, RunConfig& config) {
+  // toml++ keeps keys sorted; the genome follows the order of the file.
+  std::vector<std::pair<const toml::key*, const toml::node*>> entries;
+  for (const auto& [key, node] : genes) entries.emplace_back(&key, &node);
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+    const auto& pa = a.first->source().begin;
+    const auto& pb = b.first->source().begin;
+    return pa.line != pb.line ? pa.line < pb.line : pa.column < pb.column;
+  });
+  for (const auto& [key, node] : entries) {
+    const std::string name = fmt::format("genes.{}", key->str());
+    const toml::array* bounds = node->as_array();
+    std::optional<double> low;
+    std::optional<double> high;
+    if (bounds && bounds->size() == 2) {
+      low = bounds->get(0)->value<double>();
+      high = bounds->get(1)->value<double>();
+    }
+    if (!low || !high) return reader.at(node->source(), name, "must be [low, high]");
+    if (!(std::isfinite(*low) && std::isfinite(*high) && *low <= *high)) {
+      return reader.at(node->source(), name, "needs finite bounds with low <= high");
+    }
+    config.genes.push_back({std::string(key->str()), *low, *high});
+  }
+  if (config.genes.empty()) return Error{fmt::format("{}: table [genes] has no gene", reader.source())};
+  return success();
+}
+
+Status read_trial(const ConfigReader& reader, const toml::table& trial, RunConfig& config) {
+  if (const toml::node* seed = trial.get("seed")) {
+    return reader.at(seed->source(), "trial.seed", "set the seed as ga.seed: it is the trial seed of every evaluation");
+  }
+  const toml::node* length = trial.get("length_s");
+  if (!length) return Error{fmt::format("{}: key 'trial.length_s' missing", reader.source())};
+  double length_s = 0;
+  if (Status s = reader.number(trial, "trial", "length_s", length_s, 1e-9, 1e9); !s) return s;
+  config.trial = trial;
+  return success();
+}
+
+Status read_evaluation(const ConfigReader& reader, const toml::table& evaluation, RunConfig& config) {
+  if (Status s = reader.only_known(evaluation, "evaluation", {"command", "timeout_s", "retries", "penalty", "workers"}); !s) {
+    return s;
+  }
+  Status steps[] = {
+      reader.number(evaluation, "evaluation", "timeout_s", config.evaluation.timeout_s, 0.001, 1e9),
+      reader.number(evaluation, "evaluation", "retries", config.evaluation.retries, 0, 100),
+      reader.number(evaluation, "evaluation", "penalty", config.evaluation.penalty, -1e300, 1e300),
+      reader.number(evaluation, "evaluation", "workers", config.evaluation.workers, 0, 4096),
+  };
+  for (Status& step : steps) {
+    if (!step) return step;
+  }
+  if (const toml::node* command = evaluation.get("command")) {
+    auto argv = reader.strings(*command, "evaluation.command");
+    if (!argv) return argv.error();
+    if (argv->empty()) return reader.at(command->source(), "evaluation.command", "must name a program");
+    for (const std::string& argument : *argv) {
+      if (Status s = check_template_argument(argument); !s) return reader.at(command->source(), "evaluation.command", s.error().message);
+    }
+    config.evaluation.command = std::move(*argv);
+  }
+  return success();
+}
+
+Status read_results(const ConfigReader& reader, const toml::table& results, RunConfig& config) {
+  if (Status s = reader.only_known(results, "results", {"row_labels"}); !s) return s;
+  if (const toml::node* labels = results.get("row_labels")) {
+    auto list = reader.strings(*labels, "results.row_labels");
+    if (!list) return list.error();
+    config.row_labels = std::move(*list);
+  }
+  return success();
+}
+
+}  // namespace
+
+Expected<RunConfig> parse_run_config(std::string_view text, std::string_view source_name) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source_name);
+  } catch (const toml::parse_error& error) {
+    const auto& where = error.source().begin;
+    return Error{fmt::format("{}:{}:{}: {}", source_name, where.line, where.column, error.description())};
+  }
+  const ConfigReader reader(source_name);
+  if (Status s = reader.only_known(root, "", {"ga", "stop", "genes", "trial", "evaluation", "results"}); !s) return s.error();
+
+  RunConfig config;
+  config.evaluation.command = default_evaluation_command();
+  struct Section {
+    std::string_view name;
+    bool required;
+    Status (*read)(const ConfigReader&, const toml::table&, RunConfig&);
+  };
+  const Section sections[] = {{"ga", false, read_ga},       {"stop", false, read_stop},
+                              {"genes", true, read_genes},   {"trial", true, read_trial},
+                              {"evaluation", false, read_evaluation}, {"results", false, read_results}};
+  for (const Section& section : sections) {
+    auto table = reader.section(root, section.name, section.required);
+    if (!table) return table.error();
+    if (*table) {
+      if (Status s = section.read(reader, **table, config); !s) return s.error();
+    }
+  }
+  return config;
+}
+
+Expected<RunConfig> load_run_config(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return Error{fmt::format("{}: cannot read the file", file.string())};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_run_config(text.str(), file.string());
+}
+
+Status apply_overrides(RunConfig& config, const RunOverrides& overrides) {
+  if (overrides.population) {
+    if (*overrides.population < 2) return Error{"--population must be at least 2"};
+    config.ga.population = *overrides.population;
+  }
+  if (overrides.generations) {
+    if (*overrides.generations < 1) return Error{"--generations must be at least 1"};
+    config.stop.generations = *overrides.generations;
+  }
+  if (overrides.trial_length_s) {
+    if (!(*overrides.trial_length_s > 0)) return Error{"--trial must be a positive number of seconds"};
+    config.trial.insert_or_assign("length_s", *overrides.trial_length_s);
+  }
+  if (overrides.seed) config.seed = *overrides.seed;
+  return success();
+}
+
+std::string overrides_to_toml(const RunOverrides& overrides) {
+  toml::table table;
+  if (overrides.population) table.insert("population", static_cast<std::int64_t>(*overrides.population));
+  if (overrides.generations) table.insert("generations", static_cast<std::int64_t>(*overrides.generations));
+  if (overrides.trial_length_s) table.insert("trial_length_s", *overrides.trial_length_s);
+  if (overrides.seed) table.insert("seed", static_cast<std::int64_t>(*overrides.seed));
+  std::ostringstream text;
+  text << "# Command-line overrides of config.toml; --resume applies them again.\n" << table << "\n";
+  return text.str();
+}
+
+Expected<RunOverrides> load_overrides(const std::filesystem::path& file) {
+  RunOverrides overrides;
+  if (!std::filesystem::exists(file)) return overrides;
+  toml::table table;
+  try {
+    table = toml::parse_file(file.string());
+  } catch (const toml::parse_error& error) {
+    return Error{fmt::format("{}:{}: {}", file.string(), error.source().begin.line, error.description())};
+  }
+  if (auto v = table["population"].value<std::int64_t>()) overrides.population = static_cast<std::size_t>(*v);
+  if (auto v = table["generations"].value<std::int64_t>()) overrides.generations = static_cast<std::size_t>(*v);
+  if (auto v = table["trial_length_s"].value<double>()) overrides.trial_length_s = *v;
+  if (auto v = table["seed"].value<std::int64_t>()) overrides.seed = static_cast<std::uint64_t>(*v);
+  return overrides;
+}
+
+std::vector<std::string> default_evaluation_command() {
+  return {"{bindir}/gaitforge-trial", "--params", "{params}", "--fitness-out", "{fitness}", "--seed", "{seed}"};
+}
+
+}  // namespace gaitforge::ga
