@@ -46,7 +46,9 @@ int robot_type(const World& world, RobotId robot);
 // Moves the robot as beam, the init line-up and the trainer's agent move do: the torso centre to
 // `where.torso_position_m` with a pure rotation of `where.yaw_deg` about z (any tilt is dropped);
 // every other body keeps its pose relative to the torso (joint angles kept); all linear and
-// angular velocities become zero; the robot's bodies are woken. Acts at once.
+// angular velocities become zero. Acts at once. As on the real server the bodies are not woken:
+// a robot that had fallen asleep stays where it is put (even in the air) until a non-zero joint
+// command or a contact wakes it.
 void place_robot(World& world, RobotId robot, const Placement& where);
 
 // The hinge effector (PROTOCOL.md §5.3): `velocity_rad_s` is the joint motor's target velocity.

@@ -76,7 +76,8 @@ struct VisionRequest {
   // The observer plays on the right: the true values below are given in its team frame
   // (x and y negated).
   bool right_team = false;
-  // The upstream NAO adds noise; false gives the exact angles (with the calibration offset).
+  // The upstream NAO adds noise (the calibration offset and the Gaussian noise); false gives the
+  // exact angles, as the perceptor's addNoise false does.
   bool add_noise = true;
 };
 
