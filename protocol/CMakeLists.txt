@@ -1,3 +1,18 @@
-# Headers first so server and agent can build against the API; sources follow.
-add_library(gaitforge_protocol INTERFACE)
-target_include_directories(gaitforge_protocol INTERFACE include)
+add_library(gaitforge_protocol
+  src/framing.cpp
+  src/sexp.cpp
+  src/sexp_access.cpp
+  src/number_parse.cpp
+  src/number_format.cpp
+  src/percept_parse.cpp
+  src/percept_write.cpp
+  src/effector_parse.cpp
+  src/effector_write.cpp
+  src/trainer_parse.cpp
+  src/trainer_write.cpp
+  src/monitor_parse.cpp
+  src/monitor_write.cpp
+  src/monitor_scene.cpp
+  src/roboviz_rules.cpp
+)
+target_include_directories(gaitforge_protocol PUBLIC include)

@@ -99,8 +99,8 @@ struct MonitorOptions {
   SexpLimits limits;
 };
 
-// Parses a monitor frame: "(<state>)(RSG|RDS major minor)(<nodes>)". A frame with only the state
-// expression (as sent before a scene exists) parses with kind = delta and no nodes.
+// Parses a monitor frame: "(<state>)(RSG|RDS major minor)(<nodes>)". Unknown node attributes
+// are ignored; unknown game-state items kept as text.
 Result<MonitorFrame> parse_monitor_frame(std::string_view frame, const MonitorOptions& options = {});
 
 // Writers append the real server's bytes, numbers as a default C++ ostream prints them (§8.2).
@@ -119,6 +119,7 @@ class MonitorScene {
     std::uint32_t top_level;    // index of the top-level ancestor (itself if top-level)
     std::uint32_t depth;        // 0 = top-level
     std::uint32_t subtree_end;  // one past the last node of this node's subtree
+    std::uint32_t child_count;
     Matrix4 local = kIdentity4; // SLT for transforms, identity otherwise
     Matrix4 world = kIdentity4;
     bool visible = true;
@@ -133,7 +134,8 @@ class MonitorScene {
 
   bool has_scene() const { return !nodes_.empty(); }
   const std::vector<FlatNode>& nodes() const { return nodes_; }
-  // Game state accumulated over all frames (an item keeps its last value sent).
+  // Game state accumulated over all frames: an item keeps its last value sent, except fouls and
+  // the pass-mode waits, which are those of the last frame (the waits stop when they are over).
   const MonitorGameState& state() const { return state_; }
 
  private:

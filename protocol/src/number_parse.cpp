@@ -1,0 +1,112 @@
+// Number parsing of atoms without allocation or locale (PROTOCOL.md §2.1: atof semantics).
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <system_error>
+
+#include "gaitforge/protocol/sexp.hpp"
+
+namespace gaitforge::protocol {
+
+namespace {
+
+constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// "[+-]digits[.digits]" with at most 15 digits: mantissa and power of ten are exact doubles, so
+// one division is correctly rounded (Clinger's fast path). Covers every number the server sends.
+bool parse_simple_decimal(std::string_view s, double& value) {
+  std::size_t i = 0;
+  bool negative = false;
+  if (i < s.size() && (s[i] == '-' || s[i] == '+')) negative = s[i++] == '-';
+  std::uint64_t mantissa = 0;
+  int digits = 0;
+  int fraction_digits = 0;
+  bool dot = false;
+  for (; i < s.size(); ++i) {
+    const char c = s[i];
+    if (c >= '0' && c <= '9') {
+      mantissa = mantissa * 10 + static_cast<std::uint64_t>(c - '0');
+      ++digits;
+      if (dot) ++fraction_digits;
+    } else if (c == '.' && !dot) {
+      dot = true;
+    } else {
+      return false;
+    }
+  }
+  if (digits == 0 || digits > 15) return false;
+  const double magnitude = static_cast<double>(mantissa) / kPow10[fraction_digits];
+  value = negative ? -magnitude : magnitude;
+  return true;
+}
+
+// std::from_chars over [first, last) in `format`; on overflow/underflow gives +-inf / +-0 as strtod.
+const char* from_chars_like_strtod(const char* first, const char* last, double& value,
+                                   std::chars_format format) {
+  const auto [ptr, ec] = std::from_chars(first, last, value, format);
+  if (ec == std::errc::invalid_argument) return first;
+  if (ec == std::errc::result_out_of_range) {
+    bool tiny = false;
+    for (const char* q = first; q + 1 < ptr; ++q) {
+      if ((*q == 'e' || *q == 'E' || *q == 'p' || *q == 'P') && q[1] == '-') tiny = true;
+    }
+    const bool negative = *first == '-';
+    value = tiny ? 0.0 : std::numeric_limits<double>::infinity();
+    if (negative) value = -value;
+  }
+  return ptr;
+}
+
+}  // namespace
+
+double to_double_lenient(std::string_view atom) {
+  double value = 0.0;
+  if (parse_simple_decimal(atom, value)) return value;
+  const char* p = atom.data();
+  const char* const end = p + atom.size();
+  bool negative = false;
+  if (p < end && (*p == '+' || *p == '-')) negative = *p++ == '-';
+  if (p == end || *p == '+' || *p == '-') return 0.0;
+  if (end - p > 2 && p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) {
+    value = 0.0;  // "0x" alone reads as 0, like strtod
+    from_chars_like_strtod(p + 2, end, value, std::chars_format::hex);
+  } else {
+    value = 0.0;
+    from_chars_like_strtod(p, end, value, std::chars_format::general);
+  }
+  return negative ? -value : value;
+}
+
+std::optional<double> to_double_strict(std::string_view atom) {
+  double value = 0.0;
+  if (parse_simple_decimal(atom, value)) return value;
+  const char* p = atom.data();
+  const char* const end = p + atom.size();
+  if (p < end && *p == '+') ++p;
+  if (p == end || *p == '+' || (p != atom.data() && *p == '-')) return std::nullopt;
+  const char* stop = from_chars_like_strtod(p, end, value, std::chars_format::general);
+  if (stop != end || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+int to_int_lenient(std::string_view atom) {
+  const double value = to_double_lenient(atom);
+  if (std::isnan(value)) return 0;
+  if (value <= static_cast<double>(std::numeric_limits<int>::min())) return std::numeric_limits<int>::min();
+  if (value >= static_cast<double>(std::numeric_limits<int>::max())) return std::numeric_limits<int>::max();
+  return static_cast<int>(value);
+}
+
+std::optional<int> to_int_strict(std::string_view atom) {
+  const char* p = atom.data();
+  const char* const end = p + atom.size();
+  if (p < end && *p == '+') ++p;
+  if (p == end || *p == '+') return std::nullopt;
+  int value = 0;
+  const auto [ptr, ec] = std::from_chars(p, end, value);
+  if (ec != std::errc{} || ptr != end) return std::nullopt;
+  return value;
+}
+
+}  // namespace gaitforge::protocol

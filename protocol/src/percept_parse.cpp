@@ -1,0 +1,248 @@
+#include "gaitforge/protocol/percept.hpp"
+#include "sexp_access.hpp"
+
+namespace gaitforge::protocol {
+
+namespace {
+
+using detail::NodeRef;
+
+struct Reader {
+  NumberMode mode;
+
+  bool vec3(NodeRef list, std::string_view name, Vec3& out) const {
+    return detail::read_values<3>(detail::find_list(list, name), mode, out);
+  }
+
+  bool polar(NodeRef pol, Polar& out) const {
+    std::array<double, 3> v{};
+    if (!pol.valid() || pol.head() != "pol" || !detail::read_values<3>(pol, mode, v)) return false;
+    out = {v[0], v[1], v[2]};
+    return true;
+  }
+
+  bool time(NodeRef list, Percept& out) const {
+    double now = 0.0;
+    if (!detail::read_value(detail::find_list(list, "now"), mode, now)) return false;
+    out.time_s = now;
+    return true;
+  }
+
+  bool game_state(NodeRef list, Percept& out) const {
+    GameState gs;
+    for (NodeRef item : list.children()) {
+      if (!item.is_list()) continue;
+      const std::string_view name = item.head();
+      int value = 0;
+      if (name == "unum") {
+        if (!detail::read_int_value(item, mode, value)) return false;
+        gs.unum = value;
+      } else if (name == "team") {
+        if (!detail::read_atom_value(item, gs.team.emplace())) return false;
+      } else if (name == "sl") {
+        if (!detail::read_int_value(item, mode, value)) return false;
+        gs.score_left = value;
+      } else if (name == "sr") {
+        if (!detail::read_int_value(item, mode, value)) return false;
+        gs.score_right = value;
+      } else if (name == "t") {
+        if (!detail::read_value(item, mode, gs.game_time_s)) return false;
+      } else if (name == "pm") {
+        if (!detail::read_atom_value(item, gs.play_mode)) return false;
+      }
+    }
+    out.game_state = std::move(gs);
+    return true;
+  }
+
+  // (hear [team] time self|direction message)
+  bool hear(NodeRef list, Percept& out) const {
+    const std::uint32_t params = list.size() - 1;
+    if (params != 3 && params != 4) return false;
+    NodeRef at = list.child(1);
+    for (NodeRef p = at; p.valid(); p = p.next()) {
+      if (!p.is_atom()) return false;
+    }
+    Hear h;
+    if (params == 4) {
+      detail::assign_atom(at, h.team.emplace());
+      at = at.next();
+    }
+    if (!detail::read_double(at, mode, h.game_time_s)) return false;
+    at = at.next();
+    if (at.text() != "self") {
+      double direction = 0.0;
+      if (!detail::read_double(at, mode, direction)) return false;
+      h.direction_deg = direction;
+    }
+    detail::assign_atom(at.next(), h.message);
+    out.hear.push_back(std::move(h));
+    return true;
+  }
+
+  bool gyro(NodeRef list, Percept& out) const {
+    GyroRate g;
+    if (!detail::read_atom_value(detail::find_list(list, "n"), g.name) || !vec3(list, "rt", g.rate_deg_s)) return false;
+    out.gyro = std::move(g);
+    return true;
+  }
+
+  bool acc(NodeRef list, Percept& out) const {
+    Accelerometer a;
+    if (!detail::read_atom_value(detail::find_list(list, "n"), a.name) || !vec3(list, "a", a.acc_m_s2)) return false;
+    out.acc = std::move(a);
+    return true;
+  }
+
+  bool joint(NodeRef list, Percept& out) const {
+    JointAngle& j = out.joints.emplace_back();
+    // The common layout (HJ (n name) (ax value)) directly; find_list for any other order.
+    NodeRef n = list.child(1);
+    NodeRef ax = n.valid() ? n.next() : NodeRef{};
+    if (!n.valid() || n.head() != "n") n = detail::find_list(list, "n");
+    if (!ax.valid() || ax.head() != "ax") ax = detail::find_list(list, "ax");
+    if (detail::read_atom_value(n, j.name) && detail::read_value(ax, mode, j.angle_deg)) return true;
+    out.joints.pop_back();
+    return false;
+  }
+
+  bool force(NodeRef list, Percept& out) const {
+    ForceResistance f;
+    if (!detail::read_atom_value(detail::find_list(list, "n"), f.name) || !vec3(list, "c", f.c_m) ||
+        !vec3(list, "f", f.f_n)) {
+      return false;
+    }
+    out.force_resistance.push_back(std::move(f));
+    return true;
+  }
+
+  bool player(NodeRef entry, Vision& v) const {
+    SeenPlayer p;
+    for (NodeRef item : entry.children()) {
+      if (!item.is_list()) continue;
+      const std::string_view name = item.head();
+      if (name == "team") {
+        if (!detail::read_atom_value(item, p.team.emplace())) return false;
+      } else if (name == "id") {
+        int id = 0;
+        if (!detail::read_int_value(item, mode, id)) return false;
+        p.id = id;
+      } else {
+        SeenBodyPart part;
+        part.name.assign(name);
+        if (!polar(item.child(1), part.pol)) return false;
+        p.parts.push_back(std::move(part));
+      }
+    }
+    v.order.push_back({SeenKind::player, static_cast<std::uint32_t>(v.players.size())});
+    v.players.push_back(std::move(p));
+    return true;
+  }
+
+  bool see_entry(NodeRef entry, Vision& v) const {
+    const std::string_view name = entry.head();
+    if (name == "P") return player(entry, v);
+    if (name == "L") {
+      SeenLine line;
+      if (entry.size() != 3 || !polar(entry.child(1), line.a) || !polar(entry.child(2), line.b)) return false;
+      v.order.push_back({SeenKind::line, static_cast<std::uint32_t>(v.lines.size())});
+      v.lines.push_back(line);
+      return true;
+    }
+    if (name == "mypos" || name == "ballpos") {
+      Vec3 xyz{};
+      if (!detail::read_values<3>(entry, mode, xyz)) return false;
+      (name == "mypos" ? v.mypos_m : v.ballpos_m) = xyz;
+      v.order.push_back({name == "mypos" ? SeenKind::mypos : SeenKind::ballpos, 0});
+      return true;
+    }
+    if (name == "myorien") {
+      double deg = 0.0;
+      if (!detail::read_value(entry, mode, deg)) return false;
+      v.myorien_deg = deg;
+      v.order.push_back({SeenKind::myorien, 0});
+      return true;
+    }
+    const NodeRef pol = entry.child(1);
+    if (!name.empty() && entry.size() == 2 && pol.is_list() && pol.head() == "pol") {
+      SeenObject& object = v.objects.emplace_back();
+      object.name.assign(name);
+      if (!polar(pol, object.pol)) {
+        v.objects.pop_back();
+        return false;
+      }
+      v.order.push_back({SeenKind::object, static_cast<std::uint32_t>(v.objects.size() - 1)});
+      return true;
+    }
+    v.order.push_back({SeenKind::unknown, static_cast<std::uint32_t>(v.unknown.size())});
+    v.unknown.emplace_back(entry.text());
+    return true;
+  }
+
+  // Returns the offset of the first bad entry, or nothing.
+  std::optional<std::size_t> vision(NodeRef list, Percept& out) const {
+    Vision& v = out.vision.emplace();
+    for (NodeRef entry : list.children()) {
+      if (entry.index() == list.node().first_child) continue;  // the head "See"
+      if (!entry.is_list()) return entry.offset();
+      if (!see_entry(entry, v)) return entry.offset();
+    }
+    return std::nullopt;
+  }
+};
+
+void clear(Percept& p) {
+  p.time_s.reset();
+  p.game_state.reset();
+  p.hear.clear();
+  p.gyro.reset();
+  p.acc.reset();
+  p.joints.clear();
+  p.force_resistance.clear();
+  p.vision.reset();
+  p.unknown.clear();
+}
+
+}  // namespace
+
+Status parse_percept(std::string_view frame, Percept& out, const PerceptOptions& options) {
+  clear(out);
+  thread_local Document doc;
+  const Status syntax = parse_sexp(frame, doc, options.limits);
+  const Reader read{options.numbers};
+  for (NodeRef predicate : doc.roots()) {
+    if (!predicate.is_list()) continue;
+    const std::string_view name = predicate.head();
+    bool ok = true;
+    if (name == "HJ") {
+      ok = read.joint(predicate, out);
+    } else if (name == "time") {
+      ok = read.time(predicate, out);
+    } else if (name == "GS") {
+      ok = read.game_state(predicate, out);
+    } else if (name == "GYR") {
+      ok = read.gyro(predicate, out);
+    } else if (name == "ACC") {
+      ok = read.acc(predicate, out);
+    } else if (name == "FRP") {
+      ok = read.force(predicate, out);
+    } else if (name == "See") {
+      if (const auto bad = read.vision(predicate, out)) return Error{*bad, "malformed See entry"};
+    } else if (name == "hear") {
+      ok = read.hear(predicate, out);
+    } else {
+      out.unknown.emplace_back(predicate.text());
+    }
+    if (!ok) return Error{predicate.offset(), "malformed perceptor"};
+  }
+  return syntax;
+}
+
+Result<Percept> parse_percept(std::string_view frame, const PerceptOptions& options) {
+  Percept percept;
+  const Status status = parse_percept(frame, percept, options);
+  if (!status) return status.error();
+  return percept;
+}
+
+}  // namespace gaitforge::protocol

@@ -1,0 +1,41 @@
+// Internal: helpers the typed parsers share to read fields out of a Document.
+#pragma once
+
+#include <array>
+#include <string>
+#include <string_view>
+
+#include "gaitforge/protocol/sexp.hpp"
+
+namespace gaitforge::protocol::detail {
+
+using NodeRef = Document::NodeRef;
+
+// The atom's number per `mode`. False if `node` is not an atom, or not numeric in strict mode.
+bool read_double(NodeRef node, NumberMode mode, double& out);
+bool read_int(NodeRef node, NumberMode mode, int& out);
+
+// The first child list of `list` whose head atom is `name`, or an invalid NodeRef.
+NodeRef find_list(NodeRef list, std::string_view name);
+
+// (name v1 ... vN): reads the N values after the head. False if any is missing or bad.
+template <std::size_t N>
+bool read_values(NodeRef named_list, NumberMode mode, std::array<double, N>& out) {
+  if (!named_list.valid() || named_list.size() < N + 1) return false;
+  NodeRef at = named_list.child(1);
+  for (std::size_t i = 0; i < N; ++i, at = at.next()) {
+    if (!read_double(at, mode, out[i])) return false;
+  }
+  return true;
+}
+
+// (name v): the single value after the head.
+bool read_value(NodeRef named_list, NumberMode mode, double& out);
+bool read_int_value(NodeRef named_list, NumberMode mode, int& out);
+// (name atom): the atom after the head, escapes resolved.
+bool read_atom_value(NodeRef named_list, std::string& out);
+
+// Atom text with escapes resolved, copied into `out`.
+void assign_atom(NodeRef atom, std::string& out);
+
+}  // namespace gaitforge::protocol::detail
