@@ -3,12 +3,22 @@ add_library(gaitforge_server STATIC
   src/beam.cpp
   src/command_line.cpp
   src/config_file.cpp
+  src/connection.cpp
   src/game.cpp
+  src/match.cpp
+  src/match_monitor.cpp
+  src/match_percept.cpp
+  src/monitor_scene.cpp
   src/play_mode.cpp
   src/roster.cpp
+  src/server.cpp
 )
 target_include_directories(gaitforge_server PUBLIC include)
 target_compile_definitions(gaitforge_server PRIVATE GAITFORGE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(gaitforge_server
   PUBLIC gaitforge_protocol gaitforge_sim gaitforge_nao Eigen3::Eigen Boost::boost spdlog::spdlog fmt::fmt
-  PRIVATE CLI11::CLI11 tomlplusplus::tomlplusplus Threads::Threads)
+         Threads::Threads
+  PRIVATE CLI11::CLI11 tomlplusplus::tomlplusplus)
+
+add_executable(gaitforge-server app/main.cpp)
+target_link_libraries(gaitforge-server PRIVATE gaitforge_server)

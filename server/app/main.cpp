@@ -1,0 +1,27 @@
+// gaitforge-server: prints "listening agent=<port> monitor=<port>" on stdout, then serves.
+#include <cstdio>
+#include <iostream>
+
+#include "gaitforge/server/command_line.hpp"
+#include "gaitforge/server/server.hpp"
+
+int main(int argc, char** argv) {
+  using namespace gaitforge::server;
+  auto parsed = parse_command_line(argc, argv);
+  if (const auto* early = std::get_if<EarlyExit>(&parsed)) {
+    (early->exit_code == 0 ? std::cout : std::cerr) << early->text << std::flush;
+    return early->exit_code;
+  }
+  const Settings& settings = std::get<Settings>(parsed);
+  configure_logging(settings.log);
+  auto created = Server::create(settings);
+  if (const auto* message = std::get_if<std::string>(&created)) {
+    std::cerr << "gaitforge-server: " << *message << '\n';
+    return 1;
+  }
+  auto& server = *std::get<std::unique_ptr<Server>>(created);
+  std::printf("listening agent=%u monitor=%u\n", static_cast<unsigned>(server.agent_port()),
+              static_cast<unsigned>(server.monitor_port()));
+  std::fflush(stdout);
+  return server.run(true);
+}

@@ -1,0 +1,54 @@
+// gaitforge-server as a library: both ports on one io_context and the cycle loop of
+// PROTOCOL.md §4 in real-time, fast or agent-sync mode. The program is a thin main() around it;
+// tests and benchmarks run it in-process.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <variant>
+
+#include "gaitforge/server/settings.hpp"
+
+namespace gaitforge::server {
+
+// Counters for tests and benchmarks; safe to read from any thread.
+struct ServerStats {
+  std::atomic<std::int64_t> cycles{0};
+  std::atomic<int> agent_connections{0};
+  std::atomic<int> monitor_connections{0};
+  std::atomic<std::int64_t> dropped_clients{0};
+};
+
+class Server {
+ public:
+  // Binds and listens on both ports. A failure (port taken, bad address) is a message.
+  static std::variant<std::unique_ptr<Server>, std::string> create(const Settings& settings);
+  ~Server();
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  std::uint16_t agent_port() const;
+  std::uint16_t monitor_port() const;
+
+  // Accepts clients and runs cycles until stop(), (killsim), --max-time, or, with
+  // `handle_signals`, SIGINT/SIGTERM. Returns the exit code.
+  int run(bool handle_signals);
+
+  // Ends run() soon; callable from any thread.
+  void stop();
+
+  const ServerStats& stats() const;
+
+  struct Impl;
+
+ private:
+  explicit Server(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// Sets up spdlog's default logger on stderr: info, or warnings and errors only when quiet.
+void configure_logging(const LogSettings& log);
+
+}  // namespace gaitforge::server

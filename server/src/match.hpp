@@ -1,0 +1,159 @@
+// One running match without sockets: the world, the game, the agents and what they are owed.
+// The server feeds it frames and calls step() once per cycle; it hands back percept and monitor
+// payloads. Everything here runs on the server's one thread.
+#pragma once
+
+#include <deque>
+#include <map>
+#include <optional>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "gaitforge/protocol/effector.hpp"
+#include "gaitforge/protocol/monitor.hpp"
+#include "gaitforge/protocol/percept.hpp"
+#include "gaitforge/protocol/trainer.hpp"
+#include "gaitforge/server/game.hpp"
+#include "gaitforge/server/roster.hpp"
+#include "gaitforge/server/settings.hpp"
+#include "gaitforge/sim/sim.hpp"
+#include "monitor_scene.hpp"
+
+namespace gaitforge::server {
+
+using AgentId = int;
+
+// What an agent frame contained that the caller must know.
+struct FrameEffects {
+  bool syn = false;
+};
+
+class Match {
+ public:
+  explicit Match(const Settings& settings);
+
+  // A TCP connection on the agent port: an empty agent that understands only `scene`.
+  AgentId connect_agent();
+  // The socket is gone: a body-less agent goes at once, a robot at the next game-control
+  // update (right after the next physics step).
+  void disconnect_agent(AgentId id);
+
+  // Parses one agent frame and realises it as rcssserver3d's StartCycle does: hinge velocities
+  // and say at once; scene, init, beam and pass stored for the next step (the last of each kind
+  // counts). Commands for effectors the agent does not have yet are dropped with a warning.
+  FrameEffects agent_frame(AgentId id, std::string_view frame);
+
+  // A trainer frame from a monitor: its commands run at the start of the next step, in order.
+  void trainer_frame(std::string_view frame);
+
+  // In sync mode the server runs no cycle while this is false: no agent has a body or a
+  // pending scene (and no robot waits for removal).
+  bool has_work() const;
+
+  // One cycle: trainer commands, pending scene/init/beam/pass, the physics step, game control
+  // (removals, clock, referee, self-collision freeze), then the percept of every agent.
+  void step();
+
+  std::int64_t cycle() const { return cycle_; }
+  double time_s() const;
+  bool has_body(AgentId id) const;
+  // The percept generated at the end of the last step, to be sent now; nullptr if none.
+  const std::string* percept(AgentId id) const;
+
+  // Monitor frames (PROTOCOL.md §8). A full frame resets the delta base for every monitor.
+  std::string full_monitor_frame();
+  std::string delta_monitor_frame();
+  // Something structural changed (agent, body, team colours, reqfullstate) since the last full frame.
+  bool needs_full_frame() const { return needs_full_frame_; }
+
+  // A monitor asked (killsim) to shut the server down.
+  bool kill_requested() const { return kill_requested_; }
+
+  // Test and benchmark access.
+  const Game& game() const { return game_; }
+  const sim::World& world() const { return world_; }
+  std::optional<sim::RobotId> robot_of(AgentId id) const;
+
+ private:
+  struct Agent {
+    AgentId id = 0;
+    std::optional<sim::RobotId> robot;
+    int robot_type = 0;
+    TeamSide side = TeamSide::none;
+    int unum = 0;
+    bool report_team = false;  // the next GS carries (unum)(team) once
+    bool disconnected = false;
+    std::int64_t percepts = 0;  // generated so far: See on every third
+    std::optional<int> pending_scene_type;
+    std::optional<protocol::InitCommand> pending_init;
+    std::optional<protocol::BeamCommand> pending_beam;
+    bool pending_pass = false;
+    int team_hear_credit = 2;
+    int opponent_hear_credit = 2;
+    std::vector<protocol::Hear> heard;
+    std::string percept;
+    bool percept_ready = false;
+    std::set<std::string, std::less<>> warned;  // warnings already logged for this agent
+  };
+
+  Agent* find(AgentId id);
+  const Agent* find(AgentId id) const;
+  void warn_once(Agent& agent, std::string_view key, std::string_view message);
+  void realise_command(Agent& agent, const protocol::AgentCommand& command, FrameEffects& effects);
+  void say(Agent& speaker, const std::string& message);
+  void realise_pending(Agent& agent);
+  void build_body(Agent& agent, int robot_type);
+  void realise_init(Agent& agent, const protocol::InitCommand& init);
+  void realise_beam(Agent& agent, const protocol::BeamCommand& beam);
+  void remove_body(Agent& agent);
+  void apply_trainer(const protocol::TrainerCommand& command);
+  Agent* agent_by_ref(const protocol::PlayerRef& ref);
+  void apply_orders(const RefereeOrders& orders);
+  void move_torso(Agent& agent, double x, double y, std::optional<double> z, std::optional<double> yaw_deg);
+  FieldView field_view() const;
+  void update_self_collisions();
+  void lift_all_freezes();
+  void generate_percept(Agent& agent);
+  std::vector<protocol::SceneNode> scene_nodes() const;
+  protocol::MonitorGameState monitor_state(bool full);
+
+  Settings settings_;
+  sim::World world_;
+  Game game_;
+  Roster roster_;
+  std::mt19937_64 random_;  // beam noise, coin tosses
+  std::mt19937_64 vision_noise_;
+  std::vector<Agent> agents_;  // in connection order: the monitor's top-level order
+  AgentId next_agent_id_ = 1;
+  std::deque<protocol::TrainerCommand> trainer_queue_;
+  std::int64_t cycle_ = 0;
+  bool kill_requested_ = false;
+  bool needs_full_frame_ = true;
+  std::optional<std::pair<TeamSide, int>> selected_;
+
+  // Self-collision freeze per robot slot and joint: game time until which it is frozen, and until
+  // which it may not be frozen again.
+  struct FreezeState {
+    double frozen_until_s = -1.0;
+    double thaw_until_s = -1.0;
+  };
+  std::map<std::pair<int, int>, FreezeState> freezes_;
+  std::vector<protocol::Foul> new_fouls_;
+  int foul_count_ = 0;
+
+  // Monitor bookkeeping: items are sent when they change.
+  std::vector<protocol::SceneNode> static_nodes_;
+  DeltaEncoder delta_;
+  struct SentState {
+    bool team_left = false;
+    bool team_right = false;
+    int half = -1;
+    int score_left = -1;
+    int score_right = -1;
+    int play_mode = -1;
+  } sent_;
+};
+
+}  // namespace gaitforge::server

@@ -1,0 +1,54 @@
+// The scene as the monitor port shows it (PROTOCOL.md §8.2, in the node order of the recorded
+// rcssserver3d 0.7.3 stream): lights, field, skybox, goals, walls, flags, lines, ball, then one
+// top-level node per connected agent. Full frames write it whole; deltas carry only the
+// transforms that moved by more than 0.005 since they were last sent.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gaitforge/protocol/monitor.hpp"
+#include "gaitforge/server/settings.hpp"
+#include "gaitforge/sim/ground_truth.hpp"
+
+namespace gaitforge::server {
+
+// What one agent's top-level node shows.
+struct AgentScene {
+  // Empty while the agent has no body (its node is then an empty transform).
+  std::vector<sim::Transform> bodies;  // in nao::bodies_of_type(robot_type) order
+  int robot_type = 0;
+  int unum = 0;             // 0 before a successful init: materials stay matNum / matTeam
+  bool right_team = false;
+};
+
+// The static part of the scene for a field (built once).
+std::vector<protocol::SceneNode> static_scene_nodes(const FieldSettings& field);
+
+// The ball's node at `position_m` (the ball's orientation is not tracked: identity).
+protocol::SceneNode ball_node(const Eigen::Vector3d& position_m, const FieldSettings& field);
+
+protocol::SceneNode agent_node(const AgentScene& agent);
+
+// A rotation as rcssserver3d computes it from Euler angles: Rx * Ry * Rz in single precision.
+protocol::Matrix4 rotation_xyz_deg(double x_deg, double y_deg, double z_deg);
+
+// Turns successive full scenes of the same shape into delta trees.
+class DeltaEncoder {
+ public:
+  // Call after a full frame went out with `nodes`: they become the values last sent, and the
+  // next delta repeats every mesh's visibility (as the recording shows).
+  void reset(const std::vector<protocol::SceneNode>& nodes);
+  // The delta of `nodes` against the values last sent; updates them.
+  std::vector<protocol::SceneNode> delta(const std::vector<protocol::SceneNode>& nodes);
+
+ private:
+  protocol::SceneNode delta_of(const protocol::SceneNode& node, std::size_t& transform_index,
+                               std::size_t& mesh_index);
+  std::vector<protocol::Matrix4> sent_transforms_;  // pre-order over transform nodes
+  std::vector<bool> sent_visible_;                 // pre-order over mesh nodes
+  bool repeat_visibility_ = false;
+};
+
+}  // namespace gaitforge::server

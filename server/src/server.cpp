@@ -1,0 +1,346 @@
+#include "gaitforge/server/server.hpp"
+
+#include <algorithm>
+#include <map>
+#include <optional>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/post.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "connection.hpp"
+#include "match.hpp"
+
+namespace gaitforge::server {
+
+namespace asio = boost::asio;
+using tcp = asio::ip::tcp;
+
+namespace {
+
+constexpr auto kCycle = std::chrono::milliseconds(20);
+// The loop wakes at least this often to check the limits, also when nothing happens.
+constexpr auto kTick = std::chrono::milliseconds(50);
+constexpr std::size_t kMaxClientsPerPort = 256;
+
+std::string peer_label(std::string_view kind, int id, const tcp::socket& socket) {
+  boost::system::error_code error;
+  const auto peer = socket.remote_endpoint(error);
+  if (error) return fmt::format("{} {}", kind, id);
+  return fmt::format("{} {} ({}:{})", kind, id, peer.address().to_string(), peer.port());
+}
+
+Clock::duration seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+}  // namespace
+
+struct Server::Impl {
+  struct AgentClient {
+    std::shared_ptr<Connection> connection;
+    AgentId id = 0;
+    bool awaiting_syn = false;  // a percept went out; in sync mode the next cycle waits for (syn)
+    bool synced = false;
+    Clock::time_point awaiting_since{};
+  };
+  struct MonitorClient {
+    std::shared_ptr<Connection> connection;
+    bool needs_full = false;  // it missed a frame: resynchronise with a full one
+  };
+
+  explicit Impl(const Settings& s) : settings(s), match(s) {}
+
+  void accept_agents();
+  void accept_monitors();
+  void service();
+  void drain_agent(AgentClient& client);
+  void drain_monitors(bool read_now);
+  void remove_closed();
+  bool barrier_reached() const;
+  void wait_for_barrier();
+  void wait_until(Clock::time_point deadline);
+  void run_one_until(Clock::time_point deadline);
+  void send_percepts();
+  void send_monitor_frames();
+  void broadcast_full_frame();
+  void cycle();
+  int run(bool handle_signals);
+
+  Settings settings;
+  asio::io_context io{1};
+  tcp::acceptor agent_acceptor{io};
+  tcp::acceptor monitor_acceptor{io};
+  Match match;
+  std::map<AgentId, AgentClient> agents;
+  std::vector<MonitorClient> monitors;
+  std::vector<std::shared_ptr<Connection>> new_monitors;
+  int monitor_count = 0;
+  bool stopping = false;
+  Clock::time_point last_timeout_check{};
+  ServerStats stats;
+};
+
+void Server::Impl::accept_agents() {
+  agent_acceptor.async_accept([this](const boost::system::error_code& error, tcp::socket socket) {
+    if (error) {
+      if (error != asio::error::operation_aborted) accept_agents();
+      return;
+    }
+    if (agents.size() >= kMaxClientsPerPort) {
+      spdlog::warn("agent port: connection refused, {} clients already", agents.size());
+    } else {
+      const AgentId id = match.connect_agent();
+      std::string label = peer_label("agent", id, socket);
+      auto connection = std::make_shared<Connection>(std::move(socket), std::move(label), settings.network);
+      spdlog::info("{}: connected", connection->label());
+      connection->start();
+      agents.emplace(id, AgentClient{connection, id});
+      ++stats.agent_connections;
+    }
+    accept_agents();
+  });
+}
+
+void Server::Impl::accept_monitors() {
+  monitor_acceptor.async_accept([this](const boost::system::error_code& error, tcp::socket socket) {
+    if (error) {
+      if (error != asio::error::operation_aborted) accept_monitors();
+      return;
+    }
+    if (monitors.size() + new_monitors.size() >= kMaxClientsPerPort) {
+      spdlog::warn("monitor port: connection refused, {} clients already", monitors.size());
+    } else {
+      std::string label = peer_label("monitor", ++monitor_count, socket);
+      auto connection = std::make_shared<Connection>(std::move(socket), std::move(label), settings.network);
+      spdlog::info("{}: connected", connection->label());
+      connection->start();
+      new_monitors.push_back(connection);
+      ++stats.monitor_connections;
+    }
+    accept_monitors();
+  });
+}
+
+void Server::Impl::drain_agent(AgentClient& client) {
+  while (client.connection->has_frame()) {
+    // In sync mode the frames after the one carrying (syn) belong to the next cycle.
+    if (settings.timing.sync && client.awaiting_syn && client.synced) return;
+    const std::string frame = client.connection->take_frame();
+    if (match.agent_frame(client.id, frame).syn) client.synced = true;
+  }
+}
+
+void Server::Impl::drain_monitors(bool read_now) {
+  for (auto& monitor : monitors) {
+    if (read_now) monitor.connection->read_available();
+    while (monitor.connection->has_frame()) match.trainer_frame(monitor.connection->take_frame());
+  }
+}
+
+void Server::Impl::broadcast_full_frame() {
+  const std::string frame = match.full_monitor_frame();
+  for (auto& monitor : monitors) {
+    monitor.connection->send(frame);
+    monitor.needs_full = false;
+  }
+}
+
+void Server::Impl::remove_closed() {
+  for (auto it = agents.begin(); it != agents.end();) {
+    if (!it->second.connection->open()) {
+      match.disconnect_agent(it->first);
+      it = agents.erase(it);
+      --stats.agent_connections;
+    } else {
+      ++it;
+    }
+  }
+  const auto closed = std::remove_if(monitors.begin(), monitors.end(),
+                                     [](const MonitorClient& m) { return !m.connection->open(); });
+  stats.monitor_connections -= static_cast<int>(monitors.end() - closed);
+  monitors.erase(closed, monitors.end());
+}
+
+void Server::Impl::service() {
+  if (!new_monitors.empty()) {
+    for (auto& connection : new_monitors) monitors.push_back({connection});
+    new_monitors.clear();
+    broadcast_full_frame();  // the newcomer's first frame; a full state goes to every monitor
+  }
+  for (auto& [id, client] : agents) drain_agent(client);
+  drain_monitors(false);
+  const Clock::time_point now = Clock::now();
+  if (now - last_timeout_check >= kTick) {
+    last_timeout_check = now;
+    for (auto& [id, client] : agents) client.connection->check_timeouts(now);
+    for (auto& monitor : monitors) monitor.connection->check_timeouts(now);
+  }
+  const auto before = agents.size() + monitors.size();
+  remove_closed();
+  stats.dropped_clients += static_cast<std::int64_t>(before - agents.size() - monitors.size());
+}
+
+void Server::Impl::run_one_until(Clock::time_point deadline) {
+  const Clock::time_point limit = std::min(deadline, Clock::now() + kTick);
+  io.run_one_until(limit);
+}
+
+void Server::Impl::wait_until(Clock::time_point deadline) {
+  while (!stopping && Clock::now() < deadline) {
+    run_one_until(deadline);
+    service();
+  }
+}
+
+bool Server::Impl::barrier_reached() const {
+  return std::all_of(agents.begin(), agents.end(), [](const auto& entry) {
+    const AgentClient& client = entry.second;
+    return !client.awaiting_syn || client.synced || !client.connection->open();
+  });
+}
+
+void Server::Impl::wait_for_barrier() {
+  for (;;) {
+    service();
+    if (stopping) return;
+    if (barrier_reached()) break;
+    const Clock::time_point now = Clock::now();
+    bool dropped = false;
+    for (auto& [id, client] : agents) {
+      if (client.awaiting_syn && !client.synced &&
+          now - client.awaiting_since > seconds(settings.timing.sync_timeout_s)) {
+        client.connection->close(
+            fmt::format("no (syn) for {} s in sync mode", settings.timing.sync_timeout_s));
+        dropped = true;
+      }
+    }
+    if (dropped) continue;
+    run_one_until(Clock::now() + kTick);
+  }
+  // Trainer commands written before the last (syn) are already in the monitor sockets on
+  // loopback: take them now, so that they act in this cycle whatever the timing.
+  drain_monitors(true);
+}
+
+void Server::Impl::send_percepts() {
+  for (auto& [id, client] : agents) {
+    const std::string* percept = match.percept(id);
+    if (percept == nullptr || !client.connection->open()) continue;
+    client.connection->send(*percept);
+    client.awaiting_syn = true;
+    client.synced = false;
+    client.awaiting_since = Clock::now();
+  }
+}
+
+void Server::Impl::send_monitor_frames() {
+  if (monitors.empty()) return;
+  const bool full = match.needs_full_frame() ||
+                    std::any_of(monitors.begin(), monitors.end(), [](const MonitorClient& m) { return m.needs_full; });
+  if (full) {
+    broadcast_full_frame();
+    return;
+  }
+  const std::string frame = match.delta_monitor_frame();
+  for (auto& monitor : monitors) {
+    if (!monitor.connection->send(frame)) monitor.needs_full = true;
+  }
+}
+
+void Server::Impl::cycle() {
+  send_percepts();
+  match.step();
+  ++stats.cycles;
+  if (match.cycle() % std::max(1, settings.timing.monitor_interval_cycles) == 0) send_monitor_frames();
+  if (match.kill_requested()) stopping = true;
+  if (settings.timing.max_time_s > 0 && match.time_s() >= settings.timing.max_time_s - 1e-9) {
+    spdlog::info("simulated time {:.2f} s reached --max-time", match.time_s());
+    stopping = true;
+  }
+}
+
+int Server::Impl::run(bool handle_signals) {
+  std::optional<asio::signal_set> signals;
+  if (handle_signals) {
+    signals.emplace(io, SIGINT, SIGTERM);
+    signals->async_wait([this](const boost::system::error_code& error, int signal) {
+      if (!error) {
+        spdlog::info("signal {}: shutting down", signal);
+        stopping = true;
+      }
+    });
+  }
+  accept_agents();
+  accept_monitors();
+  Clock::time_point next_cycle = Clock::now();
+  while (!stopping) {
+    if (settings.timing.sync) {
+      wait_for_barrier();
+      if (stopping) break;
+      if (!match.has_work()) {
+        // No cycle before the first scene, and none while no agent has a body.
+        run_one_until(Clock::now() + kTick);
+        continue;
+      }
+    } else if (settings.timing.realtime) {
+      wait_until(next_cycle);
+      if (stopping) break;
+      // Lag is dropped: never two cycles to catch up.
+      next_cycle = std::max(next_cycle + kCycle, Clock::now());
+    } else {
+      io.poll();
+      service();
+    }
+    cycle();
+  }
+  for (auto& [id, client] : agents) client.connection->close("server shutting down", true);
+  for (auto& monitor : monitors) monitor.connection->close("server shutting down", true);
+  boost::system::error_code ignored;
+  agent_acceptor.close(ignored);
+  monitor_acceptor.close(ignored);
+  io.poll();
+  return 0;
+}
+
+std::variant<std::unique_ptr<Server>, std::string> Server::create(const Settings& settings) {
+  boost::system::error_code error;
+  const auto address = asio::ip::make_address(settings.network.bind_address, error);
+  if (error) return fmt::format("--bind {}: not an IP address", settings.network.bind_address);
+  auto impl = std::make_unique<Impl>(settings);
+  auto open = [&](tcp::acceptor& acceptor, std::uint16_t port, std::string_view what) -> std::optional<std::string> {
+    const tcp::endpoint endpoint(address, port);
+    acceptor.open(endpoint.protocol(), error);
+    if (!error) acceptor.set_option(tcp::acceptor::reuse_address(true), error);
+    if (!error) acceptor.bind(endpoint, error);
+    if (!error) acceptor.listen(asio::socket_base::max_listen_connections, error);
+    if (error) return fmt::format("{} port {} on {}: {}", what, port, settings.network.bind_address, error.message());
+    return std::nullopt;
+  };
+  if (auto message = open(impl->agent_acceptor, settings.network.agent_port, "agent")) return *message;
+  if (auto message = open(impl->monitor_acceptor, settings.network.monitor_port, "monitor")) return *message;
+  return std::unique_ptr<Server>(new Server(std::move(impl)));
+}
+
+Server::Server(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Server::~Server() = default;
+
+std::uint16_t Server::agent_port() const { return impl_->agent_acceptor.local_endpoint().port(); }
+std::uint16_t Server::monitor_port() const { return impl_->monitor_acceptor.local_endpoint().port(); }
+int Server::run(bool handle_signals) { return impl_->run(handle_signals); }
+void Server::stop() {
+  asio::post(impl_->io, [impl = impl_.get()] { impl->stopping = true; });
+}
+const ServerStats& Server::stats() const { return impl_->stats; }
+
+void configure_logging(const LogSettings& log) {
+  auto logger = spdlog::stderr_logger_st("gaitforge-server");
+  logger->set_pattern("%Y-%m-%d %H:%M:%S.%e %l %v");
+  logger->set_level(log.quiet ? spdlog::level::warn : spdlog::level::info);
+  spdlog::set_default_logger(logger);
+}
+
+}  // namespace gaitforge::server
