@@ -8,8 +8,14 @@ add_library(gaitforge_agent
   src/fitness.cpp
   src/ground_truth.cpp
   src/trace_writer.cpp
+  src/ground_truth_tracker.cpp
+  src/trial.cpp
+  src/agent_link.cpp
 )
 target_include_directories(gaitforge_agent PUBLIC include)
 target_link_libraries(gaitforge_agent
   PUBLIC gaitforge_nao gaitforge_protocol Eigen3::Eigen Boost::boost
-  PRIVATE tomlplusplus::tomlplusplus fmt::fmt)
+  PRIVATE tomlplusplus::tomlplusplus fmt::fmt spdlog::spdlog Threads::Threads)
+
+add_executable(gaitforge-agent src/main.cpp)
+target_link_libraries(gaitforge-agent PRIVATE gaitforge_agent CLI11::CLI11 fmt::fmt spdlog::spdlog)

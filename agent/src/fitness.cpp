@@ -25,11 +25,14 @@ double OscillationMeter::theta_rad_s() const {
   return std::sqrt(squared_deviation_sum_.sum()) / static_cast<double>(count_);
 }
 
-bool has_fallen(const Eigen::Vector3d& torso_up_axis, double torso_height_m) {
+bool is_tilted_over(const Eigen::Vector3d& torso_up_axis) {
   const double norm = torso_up_axis.norm();
-  if (!(norm > 0.0) || !std::isfinite(torso_height_m)) return true;
-  const double cos_tilt = torso_up_axis.z() / norm;
-  return cos_tilt < std::cos(kFallTiltDeg * std::numbers::pi / 180.0) || torso_height_m < kFallHeightM;
+  if (!(norm > 0.0) || !std::isfinite(norm)) return true;
+  return torso_up_axis.z() / norm < std::cos(kFallTiltDeg * std::numbers::pi / 180.0);
+}
+
+bool has_fallen(const Eigen::Vector3d& torso_up_axis, double torso_height_m) {
+  return is_tilted_over(torso_up_axis) || !(torso_height_m >= kFallHeightM);
 }
 
 double paper_fitness(double d_ball_m, double theta_rad_s, bool fell, double fall_penalty) {

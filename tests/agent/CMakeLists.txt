@@ -5,7 +5,19 @@ gaitforge_add_test(agent_tests
     motion_plan_test.cpp
     joint_controller_test.cpp
     fitness_test.cpp
-  LIBS gaitforge_agent
+    ground_truth_test.cpp
+    replay_server.cpp
+    replay_test.cpp
+  LIBS gaitforge_agent fmt::fmt Threads::Threads
   SANITIZE
   LABELS agent
   TIMEOUT 60)
+
+if(GAITFORGE_BENCHMARKS)
+  add_executable(agent_bench agent_bench.cpp)
+  target_link_libraries(agent_bench PRIVATE gaitforge_agent fmt::fmt benchmark::benchmark)
+  target_compile_definitions(agent_bench PRIVATE
+    GAITFORGE_FIXTURES_DIR="${GAITFORGE_FIXTURES_DIR}"
+    GAITFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  set_target_properties(agent_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()

@@ -48,6 +48,9 @@ TEST(AgentFitness, FallIsTiltOverSixtyDegreesOrTorsoBelowTwentyCentimetres) {
   EXPECT_TRUE(has_fallen({0, std::sin(61.0 * kRadPerDeg), std::cos(61.0 * kRadPerDeg)}, 0.38));
   EXPECT_TRUE(has_fallen({0, 0, 1}, 0.19));
   EXPECT_TRUE(has_fallen({0, 0, -1}, 0.38));
+  EXPECT_TRUE(has_fallen({0, 0, 1}, std::nan("")));
+  EXPECT_FALSE(is_tilted_over({0.1, 0.2, 9.81}));  // an accelerometer reading while upright
+  EXPECT_TRUE(is_tilted_over({0, 9.81, 0.5}));     // lying on the back
 }
 
 TEST(AgentFitness, FitnessIsDistancePlusOscillationPlusPenaltyOnAFall) {

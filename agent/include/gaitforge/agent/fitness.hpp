@@ -28,6 +28,8 @@ class OscillationMeter {
 inline constexpr double kFallTiltDeg = 60.0;
 inline constexpr double kFallHeightM = 0.2;
 bool has_fallen(const Eigen::Vector3d& torso_up_axis, double torso_height_m);
+// The tilt part alone, for when the torso height is unknown (no ground truth).
+bool is_tilted_over(const Eigen::Vector3d& torso_up_axis);
 
 struct TrialOutcome {
   double fitness = 0.0;

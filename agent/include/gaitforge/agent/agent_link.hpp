@@ -1,0 +1,31 @@
+// The sockets: the agent port (percepts in, commands out) and, for a trial, the monitor port
+// (scene frames in, trainer commands out), both with SimSpark's 4-byte length framing. The
+// monitor socket is read all the time, since an unread monitor socket stalls a sync-mode
+// rcssserver3d. Every wait has a deadline, so a silent or vanished server is an error, not a hang.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "gaitforge/agent/result.hpp"
+#include "gaitforge/agent/trial.hpp"
+
+namespace gaitforge::agent {
+
+struct ServerAddress {
+  std::string host = "127.0.0.1";
+  int agent_port = 3100;
+  std::optional<int> monitor_port;  // the trainer connection of a trial
+};
+
+struct LinkTimeouts {
+  double connect_s = 5.0;
+  double percept_s = 15.0;  // longer than our server's 10 s wait for a silent sync agent
+};
+
+// Connects, runs `trial` until it is done, and closes both connections. Errors name the cause:
+// cannot connect, the server closed a connection, no percept within the timeout, a bad frame,
+// or the trial's own errors (refused init ...).
+Result<bool> run_trial(Trial& trial, const ServerAddress& address, const LinkTimeouts& timeouts = {});
+
+}  // namespace gaitforge::agent

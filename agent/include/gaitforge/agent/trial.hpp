@@ -1,0 +1,125 @@
+// The agent's life on one server, as plain logic: percept and monitor bytes in, command bytes
+// out (the socket code lives in agent_link.hpp). Lifecycle: scene, init after the first percept,
+// optional beam; with a trainer (monitor) connection it places itself with the trainer's move,
+// ramps into the gait, sets PlayOn, places the ball, runs the gait for the trial length and
+// scores it (ARCHITECTURE.md "The trial"); without one it waits for PlayOn or a kick-off.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gaitforge/agent/fitness.hpp"
+#include "gaitforge/agent/gait_file.hpp"
+#include "gaitforge/agent/ground_truth_tracker.hpp"
+#include "gaitforge/agent/joint_controller.hpp"
+#include "gaitforge/agent/motion_plan.hpp"
+#include "gaitforge/agent/result.hpp"
+#include "gaitforge/agent/trace_writer.hpp"
+#include "gaitforge/protocol/percept.hpp"
+
+namespace gaitforge::agent {
+
+struct AgentConfig {
+  std::string team_name = "gaitforge";
+  int unum = 1;  // 0: the lowest free number
+  int robot_type = 0;
+  std::optional<std::array<double, 3>> beam;  // x m, y m, rot deg (own team frame)
+  GaitFile gait;                              // the motion and the trial settings
+  bool use_trainer = false;  // a monitor connection: place robot and ball, PlayOn, ground truth
+  // Without a trainer: seconds of gait after the ramp before the agent stops; nullopt = forever.
+  std::optional<double> run_length_s;
+};
+
+enum class Phase { awaiting_first_percept, awaiting_init, awaiting_body, placing, awaiting_play_mode, ramp, gait, done };
+std::string_view to_string(Phase phase);
+
+// Give up on the server after this many percepts without the awaited event.
+inline constexpr int kInitTimeoutCycles = 150;
+inline constexpr int kBodyTimeoutCycles = 250;
+inline constexpr int kPlaceTimeoutCycles = 100;
+
+// Where the trainer's move puts the robot's torso centre (the height beam and init use).
+inline constexpr double kPlacementHeightM = 0.4;
+inline constexpr double kBallRadiusM = 0.042;
+
+struct CycleOutput {
+  std::string agent_frame;                  // payload for the agent port, ends in (syn)
+  std::vector<std::string> trainer_frames;  // payloads for the monitor port, one command each
+};
+
+class Trial {
+ public:
+  explicit Trial(AgentConfig config);
+
+  // The first frame, sent on connect: (scene ...)(syn).
+  std::string opening_frame() const;
+
+  // One percept frame in, this cycle's commands out. Errors: a percept that does not parse, a
+  // refused init, a robot the monitor never shows, a move the server never carries out.
+  Result<CycleOutput> on_percept(std::string_view frame);
+  // One monitor frame; an error names the frame.
+  Result<bool> on_monitor_frame(std::string_view frame);
+
+  void set_trace(TraceWriter* trace) { trace_ = trace; }
+
+  Phase phase() const { return phase_; }
+  bool done() const { return phase_ == Phase::done; }
+  // The result so far; final once done(). Needs ground truth (a trainer connection) for the
+  // distances; without one d_ball_m comes from the last vision of the ball.
+  TrialOutcome outcome() const;
+
+  int percepts() const { return percepts_; }
+  std::optional<int> unum() const { return unum_; }
+  std::optional<protocol::FieldSide> side() const { return side_; }
+  const JointAngles& measured_deg() const { return measured_deg_; }
+  const GroundTruth& ground_truth() const { return truth_; }
+
+ private:
+  void read_percept();
+  Result<bool> advance(CycleOutput& out);
+  void start_motion();
+  void start_gait(CycleOutput& out);
+  bool fallen() const;
+  void finish();
+  double trial_time_s() const;
+  void compose(CycleOutput& out);
+  void write_trace();
+
+  AgentConfig config_;
+  JointController controller_;
+  GroundTruthTracker tracker_;
+  protocol::Percept percept_;
+  Phase phase_ = Phase::awaiting_first_percept;
+  int percepts_ = 0;
+  int phase_started_at_ = 0;  // percept count when the phase began
+  double now_s_ = 0.0;
+  std::optional<int> unum_;
+  std::optional<protocol::FieldSide> side_;
+  std::string play_mode_;
+
+  JointAngles measured_deg_{};
+  JointAngles target_deg_{};
+  JointVelocities velocity_rad_s_{};
+  bool has_target_ = false;
+  Eigen::Vector3d gyro_deg_s_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d smoothed_acc_ = Eigen::Vector3d(0, 0, 9.81);
+  std::optional<double> ball_seen_m_;  // horizontal distance from the last vision of the ball
+
+  GroundTruth truth_;
+  std::optional<MotionPlan> plan_;
+  double placed_at_s_ = 0.0;       // sim time of the placement (trial time 0)
+  double motion_started_at_s_ = 0.0;
+  std::optional<Eigen::Vector3d> gait_start_torso_m_;
+  double gait_time_s_ = 0.0;
+  OscillationMeter oscillation_;
+  bool fell_ = false;
+  double fell_at_s_ = -1.0;
+  double ended_at_s_ = 0.0;
+
+  TraceWriter* trace_ = nullptr;
+};
+
+}  // namespace gaitforge::agent

@@ -1,0 +1,111 @@
+// gaitforge-agent: one NAO on an rcssserver3d-compatible server, walking a Fourier-series gait;
+// with --monitor-port it runs one scored trial and writes the fitness file.
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "gaitforge/agent/agent_link.hpp"
+#include "gaitforge/agent/fitness.hpp"
+#include "gaitforge/agent/gait_file.hpp"
+#include "gaitforge/agent/trace_writer.hpp"
+#include "gaitforge/agent/trial.hpp"
+
+namespace {
+
+using namespace gaitforge::agent;
+
+int fail(const std::string& message) {
+  spdlog::error("{}", message);
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gaitforge-agent: a NAO agent that walks partial Fourier series gaits on an rcssserver3d-compatible server"};
+  ServerAddress address;
+  AgentConfig config;
+  std::optional<int> monitor_port;
+  std::string gait_path;
+  std::string params_path;
+  std::optional<double> trial_s;
+  std::string fitness_out;
+  std::string trace_out;
+  std::vector<double> beam;
+  bool sync = false;
+  std::uint64_t seed = 0;
+  bool verbose = false;
+  app.add_option("--host", address.host, "server host")->capture_default_str();
+  app.add_option("--port", address.agent_port, "agent port")->capture_default_str()->check(CLI::Range(1, 65535));
+  app.add_option("--monitor-port", monitor_port,
+                 "monitor port: run a trial (trainer placement, PlayOn, ball) with ground truth from the monitor stream")
+      ->check(CLI::Range(1, 65535));
+  app.add_option("--team", config.team_name, "team name")->capture_default_str();
+  app.add_option("--unum", config.unum, "uniform number (0: the lowest free one)")->capture_default_str()->check(CLI::Range(0, 11));
+  app.add_option("--type", config.robot_type, "heterogeneous robot type 0-4")->capture_default_str()->check(CLI::Range(0, 4));
+  app.add_option("--beam", beam, "beam to X Y ROT (m, m, deg; own team frame) before kick-off")->expected(3);
+  app.add_flag("--sync", sync, "the server runs in agent sync mode (the agent always ends its commands with (syn))");
+  auto* gait_option = app.add_option("--gait", gait_path, "gait file (configs/gaits/*.toml)");
+  app.add_option("--params", params_path, "params file written by the optimiser (same format)")->excludes(gait_option);
+  app.add_option("--trial", trial_s, "seconds of gait after the ramp (overrides [trial] length_s)")->check(CLI::PositiveNumber);
+  app.add_option("--fitness-out", fitness_out, "write the trial's fitness file (TOML, atomic) here");
+  app.add_option("--trace-out", trace_out, "write the per-cycle trace (CSV) here");
+  app.add_option("--seed", seed, "run seed (the agent draws no random numbers; kept for the evaluation template)");
+  app.add_flag("-v,--verbose", verbose, "log every phase change");
+  CLI11_PARSE(app, argc, argv);
+  spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info);
+  (void)sync;
+  (void)seed;
+
+  const std::string gait_file = !params_path.empty() ? params_path : gait_path;
+  if (!gait_file.empty()) {
+    Result<GaitFile> loaded = load_gait_file(gait_file);
+    if (!loaded.ok()) return fail(loaded.error().message);
+    config.gait = std::move(*loaded);
+  } else {
+    config.gait.gait = FourierGait{1.0, {}};  // no gait: hold the zero pose
+  }
+  if (beam.size() == 3) config.beam = std::array<double, 3>{beam[0], beam[1], beam[2]};
+  address.monitor_port = monitor_port;
+  config.use_trainer = monitor_port.has_value();
+  if (trial_s) {
+    config.gait.trial.length_s = *trial_s;
+    config.run_length_s = *trial_s;
+  }
+  if (!fitness_out.empty() && !config.use_trainer && !config.run_length_s) {
+    return fail("--fitness-out needs a trial end: give --monitor-port (a scored trial) or --trial SECONDS");
+  }
+
+  Trial trial(config);
+  std::optional<TraceWriter> trace;
+  if (!trace_out.empty()) {
+    Result<TraceWriter> opened = TraceWriter::open(trace_out, config.robot_type);
+    if (!opened.ok()) return fail(opened.error().message);
+    trace.emplace(std::move(*opened));
+    trial.set_trace(&*trace);
+  }
+
+  Result<bool> ran = run_trial(trial, address);
+  if (trace) {
+    Result<bool> closed = trace->close();
+    if (!closed.ok()) return fail(closed.error().message);
+  }
+  if (!ran.ok()) return fail(ran.error().message);
+
+  const TrialOutcome outcome = trial.outcome();
+  spdlog::info("trial done: fitness {:.4f} = d_ball {:.3f} m + theta {:.4f} rad/s{}; walked {:.3f} m at {:.3f} m/s{}",
+               outcome.fitness, outcome.d_ball_m, outcome.theta_rad_s, outcome.fell ? " + fall penalty" : "",
+               outcome.distance_m, outcome.speed_m_s,
+               outcome.fell ? fmt::format(", fell at {:.2f} s", outcome.fell_at_s) : std::string());
+  if (!fitness_out.empty()) {
+    Result<bool> written = write_fitness_file(fitness_out, outcome);
+    if (!written.ok()) return fail(written.error().message);
+  }
+  return EXIT_SUCCESS;
+}

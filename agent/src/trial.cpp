@@ -1,0 +1,298 @@
+#include "gaitforge/agent/trial.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "gaitforge/protocol/effector.hpp"
+#include "gaitforge/protocol/trainer.hpp"
+
+namespace gaitforge::agent {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+// A trainer move counts as done when the torso is this close to where it was sent.
+constexpr double kPlacedToleranceM = 0.05;
+// Weight of a new accelerometer reading in the smoothed gravity direction (fall without ground truth).
+constexpr double kAccSmoothing = 0.2;
+
+bool may_move_in(std::string_view play_mode) {
+  return play_mode == "PlayOn" || play_mode == "KickOff_Left" || play_mode == "KickOff_Right";
+}
+
+protocol::TrainerTeam trainer_team(protocol::FieldSide side) {
+  return side == protocol::FieldSide::left ? protocol::TrainerTeam::left : protocol::TrainerTeam::right;
+}
+
+double horizontal_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::hypot(a.x() - b.x(), a.y() - b.y());
+}
+
+std::string trainer_frame(const protocol::TrainerCommand& command) {
+  std::string out;
+  protocol::write_trainer_command(command, out);
+  return out;
+}
+
+}  // namespace
+
+std::string_view to_string(Phase phase) {
+  switch (phase) {
+    case Phase::awaiting_first_percept: return "connect";
+    case Phase::awaiting_init: return "init";
+    case Phase::awaiting_body: return "await-body";
+    case Phase::placing: return "place";
+    case Phase::awaiting_play_mode: return "await-play";
+    case Phase::ramp: return "ramp";
+    case Phase::gait: return "gait";
+    case Phase::done: return "done";
+  }
+  return "?";
+}
+
+Trial::Trial(AgentConfig config)
+    : config_(std::move(config)),
+      controller_(config_.robot_type, config_.gait.control),
+      tracker_(config_.robot_type) {}
+
+std::string Trial::opening_frame() const {
+  protocol::SceneCommand scene{"rsg/agent/nao/nao.rsg", std::nullopt};
+  if (config_.robot_type != 0) scene = {"rsg/agent/nao/nao_hetero.rsg", config_.robot_type};
+  const protocol::AgentCommand commands[] = {scene, protocol::SynCommand{}};
+  std::string out;
+  protocol::write_agent_commands(commands, out);
+  return out;
+}
+
+Result<bool> Trial::on_monitor_frame(std::string_view frame) {
+  Result<bool> applied = tracker_.apply(frame);
+  if (!applied.ok()) return applied;
+  if (unum_ && side_) truth_ = tracker_.read(*side_, *unum_);
+  return true;
+}
+
+Result<CycleOutput> Trial::on_percept(std::string_view frame) {
+  const protocol::Status status = protocol::parse_percept(frame, percept_, {protocol::NumberMode::lenient, {}});
+  ++percepts_;
+  if (!status.ok()) {
+    return Error{fmt::format("percept {}: {} at byte {}", percepts_, status.error().reason, status.error().offset)};
+  }
+  read_percept();
+  CycleOutput out;
+  if (phase_ == Phase::done) return out;
+  Result<bool> advanced = advance(out);
+  if (!advanced.ok()) return advanced.error();
+  if (phase_ != Phase::done) compose(out);
+  write_trace();
+  return out;
+}
+
+void Trial::read_percept() {
+  if (percept_.time_s) now_s_ = *percept_.time_s;
+  if (percept_.game_state) {
+    play_mode_ = percept_.game_state->play_mode;
+    if (percept_.game_state->unum) unum_ = *percept_.game_state->unum;
+    if (percept_.game_state->team) {
+      side_ = *percept_.game_state->team == "right" ? protocol::FieldSide::right : protocol::FieldSide::left;
+    }
+  }
+  for (const protocol::JointAngle& joint : percept_.joints) {
+    if (std::optional<nao::JointId> id = nao::joint_by_perceptor(joint.name)) measured_deg_[nao::index(*id)] = joint.angle_deg;
+  }
+  if (percept_.gyro) gyro_deg_s_ = {percept_.gyro->rate_deg_s[0], percept_.gyro->rate_deg_s[1], percept_.gyro->rate_deg_s[2]};
+  if (percept_.acc) {
+    const Eigen::Vector3d acc(percept_.acc->acc_m_s2[0], percept_.acc->acc_m_s2[1], percept_.acc->acc_m_s2[2]);
+    smoothed_acc_ += kAccSmoothing * (acc - smoothed_acc_);
+  }
+  if (percept_.vision) {
+    for (const protocol::SeenObject& object : percept_.vision->objects) {
+      if (object.name == "B") ball_seen_m_ = object.pol.distance_m * std::cos(object.pol.vertical_deg * kRadPerDeg);
+    }
+  }
+}
+
+Result<bool> Trial::advance(CycleOutput& out) {
+  const int waited = percepts_ - phase_started_at_;
+  auto enter = [&](Phase next) {
+    phase_ = next;
+    phase_started_at_ = percepts_;
+  };
+  switch (phase_) {
+    case Phase::awaiting_first_percept: {
+      const protocol::AgentCommand init = protocol::InitCommand{config_.unum, config_.team_name};
+      protocol::write_agent_command(init, out.agent_frame);
+      enter(Phase::awaiting_init);
+      return true;
+    }
+    case Phase::awaiting_init:
+      if (!unum_ || !side_) {
+        if (waited > kInitTimeoutCycles) {
+          return Error{fmt::format("the server refused init (unum {}, team {}): no (unum ...)(team ...) in {} percepts "
+                                   "(number taken, team full, a third team, or robot type rules)",
+                                   config_.unum, config_.team_name, kInitTimeoutCycles)};
+        }
+        return true;
+      }
+      if (config_.beam) {
+        const protocol::AgentCommand beam = protocol::BeamCommand{(*config_.beam)[0], (*config_.beam)[1], (*config_.beam)[2]};
+        protocol::write_agent_command(beam, out.agent_frame);
+      }
+      enter(config_.use_trainer ? Phase::awaiting_body : Phase::awaiting_play_mode);
+      return true;
+    case Phase::awaiting_body: {
+      truth_ = tracker_.read(*side_, *unum_);
+      if (!truth_.robot) {
+        if (waited > kBodyTimeoutCycles) {
+          return Error{fmt::format("the monitor stream never showed this robot ({} team, unum {}) in {} percepts ({} monitor frames)",
+                                   *side_ == protocol::FieldSide::left ? "left" : "right", *unum_, kBodyTimeoutCycles,
+                                   tracker_.frames())};
+        }
+        return true;
+      }
+      const TrialSettings& trial = config_.gait.trial;
+      protocol::SetAgent move;
+      move.player = {trainer_team(*side_), *unum_};
+      // The trainer's yaw 0 faces +y (the body's forward axis); the params' 0 faces +x.
+      move.move = std::array<double, 4>{trial.start_x_m, trial.start_y_m, kPlacementHeightM, trial.start_yaw_deg - 90.0};
+      out.trainer_frames.push_back(trainer_frame(move));
+      enter(Phase::placing);
+      return true;
+    }
+    case Phase::placing: {
+      const TrialSettings& trial = config_.gait.trial;
+      const bool placed = truth_.robot && std::hypot(truth_.robot->torso_m.x() - trial.start_x_m,
+                                                     truth_.robot->torso_m.y() - trial.start_y_m) < kPlacedToleranceM;
+      if (!placed) {
+        if (waited > kPlaceTimeoutCycles) {
+          return Error{fmt::format("the server did not carry out the trainer move to ({}, {}) within {} percepts",
+                                   trial.start_x_m, trial.start_y_m, kPlaceTimeoutCycles)};
+        }
+        return true;
+      }
+      placed_at_s_ = now_s_;
+      start_motion();
+      return true;
+    }
+    case Phase::awaiting_play_mode:
+      if (may_move_in(play_mode_)) {
+        placed_at_s_ = now_s_;
+        start_motion();
+      }
+      return true;
+    case Phase::ramp:
+      if (fallen()) {
+        finish();
+        return true;
+      }
+      if (now_s_ - motion_started_at_s_ + 1e-9 >= plan_->ramp_s()) start_gait(out);
+      return true;
+    case Phase::gait: {
+      gait_time_s_ = now_s_ - motion_started_at_s_ - plan_->ramp_s();
+      oscillation_.add_deg_s(gyro_deg_s_);
+      const std::optional<double> length =
+          config_.use_trainer ? std::optional<double>(config_.gait.trial.length_s) : config_.run_length_s;
+      if (fallen() || (length && gait_time_s_ + 1e-9 >= *length)) finish();
+      return true;
+    }
+    case Phase::done:
+      return true;
+  }
+  return true;
+}
+
+void Trial::start_motion() {
+  plan_.emplace(config_.gait.gait, config_.gait.trial.ramp_s, measured_deg_);
+  motion_started_at_s_ = now_s_;
+  phase_ = Phase::ramp;
+  phase_started_at_ = percepts_;
+}
+
+void Trial::start_gait(CycleOutput& out) {
+  phase_ = Phase::gait;
+  phase_started_at_ = percepts_;
+  gait_time_s_ = 0.0;
+  if (truth_.robot) gait_start_torso_m_ = truth_.robot->torso_m;
+  if (config_.use_trainer) {
+    out.trainer_frames.push_back(trainer_frame(protocol::SetPlayMode{"PlayOn"}));
+    protocol::SetBall ball;
+    ball.pos_m = std::array<double, 3>{config_.gait.trial.ball_x_m, config_.gait.trial.ball_y_m, kBallRadiusM};
+    out.trainer_frames.push_back(trainer_frame(ball));
+  }
+}
+
+bool Trial::fallen() const {
+  if (truth_.robot) return has_fallen(truth_.robot->torso_rotation.col(2), truth_.robot->torso_m.z());
+  // Without ground truth: the smoothed accelerometer points along the body's up axis when upright.
+  return is_tilted_over(smoothed_acc_);
+}
+
+void Trial::finish() {
+  fell_ = fallen();
+  if (fell_) fell_at_s_ = trial_time_s();
+  ended_at_s_ = now_s_;
+  phase_ = Phase::done;
+  phase_started_at_ = percepts_;
+}
+
+double Trial::trial_time_s() const {
+  return phase_ == Phase::ramp || phase_ == Phase::gait || phase_ == Phase::done ? now_s_ - placed_at_s_ : -1.0;
+}
+
+TrialOutcome Trial::outcome() const {
+  TrialOutcome result;
+  result.theta_rad_s = oscillation_.theta_rad_s();
+  result.fell = fell_;
+  result.fell_at_s = fell_at_s_;
+  result.sim_time_s = phase_ == Phase::done ? ended_at_s_ - placed_at_s_ : std::max(0.0, trial_time_s());
+  if (truth_.robot) {
+    const Eigen::Vector3d ball = truth_.ball_m.value_or(
+        Eigen::Vector3d(config_.gait.trial.ball_x_m, config_.gait.trial.ball_y_m, kBallRadiusM));
+    result.d_ball_m = horizontal_distance(truth_.robot->torso_m, ball);
+    result.distance_m = gait_start_torso_m_ ? horizontal_distance(truth_.robot->torso_m, *gait_start_torso_m_) : 0.0;
+  } else {
+    result.d_ball_m = ball_seen_m_.value_or(kNaN);
+    result.distance_m = kNaN;
+  }
+  result.speed_m_s = gait_time_s_ > 0.0 ? result.distance_m / gait_time_s_ : 0.0;
+  result.fitness = paper_fitness(result.d_ball_m, result.theta_rad_s, result.fell, config_.gait.trial.fall_penalty);
+  return result;
+}
+
+void Trial::compose(CycleOutput& out) {
+  has_target_ = plan_.has_value() && (phase_ == Phase::ramp || phase_ == Phase::gait);
+  if (has_target_) {
+    const double t = now_s_ - motion_started_at_s_;
+    JointAngles after{};
+    plan_->targets_deg(t + kCycleS, target_deg_);
+    plan_->targets_deg(t + 2 * kCycleS, after);
+    controller_.command(measured_deg_, target_deg_, after, velocity_rad_s_);
+    for (int i = 0; i < nao::kJointCount; ++i) target_deg_[i] = controller_.limited_target_deg(static_cast<nao::JointId>(i), target_deg_[i]);
+  } else {
+    velocity_rad_s_.fill(0.0);
+    controller_.set_sent(velocity_rad_s_);
+  }
+  for (const nao::JointSpec& spec : nao::joints_of_type(config_.robot_type)) {
+    const protocol::AgentCommand hinge = protocol::HingeCommand{std::string(spec.effector), velocity_rad_s_[nao::index(spec.id)]};
+    protocol::write_agent_command(hinge, out.agent_frame);
+  }
+  protocol::write_agent_command(protocol::SynCommand{}, out.agent_frame);
+}
+
+void Trial::write_trace() {
+  if (trace_ == nullptr) return;
+  TraceRow row;
+  row.sim_time_s = now_s_;
+  row.trial_time_s = trial_time_s();
+  row.phase = to_string(phase_);
+  row.truth = tracker_.frames() > 0 ? &truth_ : nullptr;
+  row.gyro_deg_s = gyro_deg_s_;
+  row.target_deg = has_target_ ? &target_deg_ : nullptr;
+  row.measured_deg = &measured_deg_;
+  row.velocity_rad_s = &velocity_rad_s_;
+  trace_->write(row);
+}
+
+}  // namespace gaitforge::agent
