@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
   if (options.resume.empty() && options.config.empty()) return fail("give --config FILE --out RUN_DIR, or --resume RUN_DIR");
 
   const bool resuming = !options.resume.empty();
-  const RunFolder folder{resuming ? options.resume : options.out};
+  // Absolute, because every evaluation runs inside its own folder.
+  const RunFolder folder{std::filesystem::absolute(resuming ? options.resume : options.out)};
   if (resuming) {
     if (!std::filesystem::exists(folder.config())) return fail(folder.root.string() + " holds no run (no config.toml)");
     auto stored = load_overrides(folder.overrides());

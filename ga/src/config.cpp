@@ -55,6 +55,7 @@ class ConfigReader {
 
   Status choice(const toml::table& table, std::string_view section, std::string_view key,
                 std::initializer_list<std::string_view> allowed, std::string& out) const {
+    if (!table.contains(key)) return success();
     if (Status read = string(table, section, key, out); !read) return read;
     if (std::find(allowed.begin(), allowed.end(), out) != allowed.end()) return success();
     std::string list;

@@ -89,11 +89,11 @@ Status Journal::append(const JournalEntry& entry) {
                      format_double(entry.fitness);
   for (double gene : entry.genes) line += "," + format_double(gene);
   line += "," + one_field(entry.reason) + "\n";
-  // One write per line on an O_APPEND file: a kill leaves whole lines or a cut last line.
+  // One write per line on an O_APPEND file: a kill leaves whole lines or a cut last line. No
+  // fsync: what a killed coordinator wrote is kept by the kernel; a power cut may cost the last lines.
   const int fd = ::open(file_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) return Error{"cannot open " + file_.string() + ": " + std::strerror(errno)};
   const ssize_t written = ::write(fd, line.data(), line.size());
-  ::fdatasync(fd);
   ::close(fd);
   if (written != static_cast<ssize_t>(line.size())) return Error{"cannot append to " + file_.string()};
   entries_.push_back(entry);

@@ -1,0 +1,24 @@
+# The stand-in evaluator of the file loop tests: a shifted sphere read from a params file.
+add_executable(ga_sphere_evaluator sphere_evaluator.cpp)
+target_link_libraries(ga_sphere_evaluator PRIVATE tomlplusplus::tomlplusplus)
+set_target_properties(ga_sphere_evaluator PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
+add_library(ga_test_support STATIC test_support.cpp sphere_run.cpp)
+target_link_libraries(ga_test_support PUBLIC gaitforge_ga fmt::fmt)
+target_compile_definitions(ga_test_support PRIVATE
+  GAITFORGE_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+  GA_SPHERE_EVALUATOR="$<TARGET_FILE:ga_sphere_evaluator>")
+
+# In-process: operators, the GA, configs, files, processes.
+gaitforge_add_test(ga_tests
+  SOURCES operators_test.cpp paper_ga_test.cpp config_test.cpp files_test.cpp process_test.cpp
+  LIBS gaitforge_ga gaitforge_nao ga_test_support
+  SANITIZE
+  TIMEOUT 60)
+
+# The programs through the file loop: gaitforge-evolve, gaitforge-trial, the plot script.
+gaitforge_add_test(ga_program_tests
+  SOURCES file_loop_test.cpp faults_test.cpp resume_test.cpp trial_test.cpp plot_test.cpp
+  LIBS gaitforge_ga ga_test_support
+  TIMEOUT 120)
+add_dependencies(ga_program_tests ga_sphere_evaluator gaitforge-evolve gaitforge-trial)
