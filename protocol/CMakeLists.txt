@@ -16,3 +16,8 @@ add_library(gaitforge_protocol
   src/roboviz_rules.cpp
 )
 target_include_directories(gaitforge_protocol PUBLIC include)
+
+if(GAITFORGE_FUZZ)
+  # Coverage feedback and sanitizers inside the library the fuzz targets exercise.
+  target_compile_options(gaitforge_protocol PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+endif()

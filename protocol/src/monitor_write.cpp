@@ -59,9 +59,12 @@ void write_full_attributes(const SceneNode& n, std::string& out) {
       out.append(mesh_file ? " StaticMesh (setVisible " : " SMN (setVisible ");
       out.append(n.visible.value_or(true) ? "1)" : "0)");
       if (n.transparent) out.append(" (setTransparent)");
-      out.append(" (load ").append(n.load);
-      for (const std::string& p : n.load_params) out.append(" ").append(p);
-      out.append(") (sSc");
+      if (!n.load.empty()) {
+        out.append(" (load ").append(n.load);
+        for (const std::string& p : n.load_params) out.append(" ").append(p);
+        out.push_back(')');
+      }
+      out.append(" (sSc");
       append_numbers(out, n.scale.data(), 3);
       out.push_back(')');
       if (mesh_file) {
@@ -71,7 +74,7 @@ void write_full_attributes(const SceneNode& n, std::string& out) {
           for (const std::string& m : n.materials) out.append(" ").append(m);
           out.push_back(')');
         }
-      } else {
+      } else if (!n.material.empty()) {
         out.append(" (sMat ").append(n.material).push_back(')');
       }
       break;

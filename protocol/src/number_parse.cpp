@@ -16,26 +16,22 @@ constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8
 // "[+-]digits[.digits]" with at most 15 digits: mantissa and power of ten are exact doubles, so
 // one division is correctly rounded (Clinger's fast path). Covers every number the server sends.
 bool parse_simple_decimal(std::string_view s, double& value) {
-  std::size_t i = 0;
+  const char* p = s.data();
+  const char* const end = p + s.size();
   bool negative = false;
-  if (i < s.size() && (s[i] == '-' || s[i] == '+')) negative = s[i++] == '-';
+  if (p < end && (*p == '-' || *p == '+')) negative = *p++ == '-';
+  const char* const digits_start = p;
   std::uint64_t mantissa = 0;
-  int digits = 0;
-  int fraction_digits = 0;
-  bool dot = false;
-  for (; i < s.size(); ++i) {
-    const char c = s[i];
-    if (c >= '0' && c <= '9') {
-      mantissa = mantissa * 10 + static_cast<std::uint64_t>(c - '0');
-      ++digits;
-      if (dot) ++fraction_digits;
-    } else if (c == '.' && !dot) {
-      dot = true;
-    } else {
-      return false;
-    }
+  while (p < end && static_cast<unsigned>(*p - '0') < 10) mantissa = mantissa * 10 + static_cast<unsigned>(*p++ - '0');
+  std::ptrdiff_t digits = p - digits_start;
+  std::ptrdiff_t fraction_digits = 0;
+  if (p < end && *p == '.') {
+    const char* const fraction_start = ++p;
+    while (p < end && static_cast<unsigned>(*p - '0') < 10) mantissa = mantissa * 10 + static_cast<unsigned>(*p++ - '0');
+    fraction_digits = p - fraction_start;
+    digits += fraction_digits;
   }
-  if (digits == 0 || digits > 15) return false;
+  if (p != end || digits == 0 || digits > 15) return false;
   const double magnitude = static_cast<double>(mantissa) / kPow10[fraction_digits];
   value = negative ? -magnitude : magnitude;
   return true;

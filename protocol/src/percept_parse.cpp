@@ -7,6 +7,9 @@ namespace {
 
 using detail::NodeRef;
 
+// A See's storage survives between frames, so steady-state parsing does not allocate.
+thread_local Vision spare_vision;
+
 struct Reader {
   NumberMode mode;
 
@@ -181,7 +184,7 @@ struct Reader {
 
   // Returns the offset of the first bad entry, or nothing.
   std::optional<std::size_t> vision(NodeRef list, Percept& out) const {
-    Vision& v = out.vision.emplace();
+    Vision& v = out.vision.emplace(std::move(spare_vision));
     for (NodeRef entry : list.children()) {
       if (entry.index() == list.node().first_child) continue;  // the head "See"
       if (!entry.is_list()) return entry.offset();
@@ -191,6 +194,17 @@ struct Reader {
   }
 };
 
+void clear(Vision& v) {
+  v.objects.clear();
+  v.players.clear();
+  v.lines.clear();
+  v.mypos_m.reset();
+  v.myorien_deg.reset();
+  v.ballpos_m.reset();
+  v.unknown.clear();
+  v.order.clear();
+}
+
 void clear(Percept& p) {
   p.time_s.reset();
   p.game_state.reset();
@@ -199,7 +213,11 @@ void clear(Percept& p) {
   p.acc.reset();
   p.joints.clear();
   p.force_resistance.clear();
-  p.vision.reset();
+  if (p.vision) {
+    clear(*p.vision);
+    spare_vision = std::move(*p.vision);
+    p.vision.reset();
+  }
   p.unknown.clear();
 }
 

@@ -83,7 +83,9 @@ void write_game_state(const GameState& gs, std::string& out) {
   sep();
   out.append("(t ");
   append_fixed2(out, gs.game_time_s);
-  out.append(") (pm ").append(gs.play_mode).append("))");
+  out.push_back(')');
+  if (!gs.play_mode.empty()) out.append(" (pm ").append(gs.play_mode).push_back(')');
+  out.push_back(')');
 }
 
 void write_hear(const Hear& h, std::string& out) {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <array>
 
 #include "gaitforge/protocol/sexp.hpp"
@@ -56,157 +57,165 @@ Document::NodeRef Document::NodeRef::child(std::uint32_t i) const {
   return {doc_, at};
 }
 
-Status parse_sexp(std::string_view frame, Document& out, const SexpLimits& limits) {
-  out.frame_ = frame;
-  out.nodes_.clear();
-  out.open_.clear();
-  out.first_root_ = kNoNode;
-  out.root_count_ = 0;
-  out.error_.reset();
+// One pass over the frame; nodes go into the Document's reused storage.
+class SexpParser {
+ public:
+  SexpParser(std::string_view frame, Document& doc, const SexpLimits& limits)
+      : doc_(doc), begin_(frame.data()), end_(frame.data() + frame.size()), max_depth_(limits.max_depth) {
+    doc_.frame_ = frame;
+    doc_.node_count_ = 0;
+    doc_.open_.clear();
+    doc_.first_root_ = kNoNode;
+    doc_.root_count_ = 0;
+    doc_.error_.reset();
+  }
 
-  const char* const begin = frame.data();
-  const char* const end = begin + frame.size();
-  const char* p = begin;
-  std::uint32_t last_root = kNoNode;
-  std::uint32_t root_start = 0;  // node index where the current top-level list began
-
-  const auto fail = [&](const char* at, std::string_view reason) {
-    if (!out.open_.empty()) out.nodes_.resize(root_start);  // drop the incomplete top-level list
-    out.error_ = Error{static_cast<std::size_t>(at - begin), reason};
-  };
-  // Links a new node into the open list, or into the root chain for a top-level atom.
-  const auto add = [&](Node node) {
-    const auto index = static_cast<std::uint32_t>(out.nodes_.size());
-    out.nodes_.push_back(node);
-    if (out.open_.empty()) {
-      if (last_root == kNoNode) out.first_root_ = index; else out.nodes_[last_root].next_sibling = index;
-      last_root = index;
-      ++out.root_count_;
-    } else {
-      Document::OpenList& parent = out.open_.back();
-      Node& list = out.nodes_[parent.list];
-      if (parent.last_child == kNoNode) list.first_child = index; else out.nodes_[parent.last_child].next_sibling = index;
-      parent.last_child = index;
-      ++list.child_count;
-    }
-    return index;
-  };
-
-  while (p < end) {
-    switch (class_of(*p)) {
-      case ByteClass::space:
-        ++p;
-        break;
-      case ByteClass::open: {
-        if (out.open_.size() >= limits.max_depth) {
-          fail(p, "nesting too deep");
-          return out.error_.value();
-        }
-        Node list;
-        list.kind = NodeKind::list;
-        list.text = std::string_view(p, 1);
-        std::uint32_t index;
-        if (out.open_.empty()) {
-          // Top-level lists join the root chain only when complete.
-          root_start = static_cast<std::uint32_t>(out.nodes_.size());
-          index = root_start;
-          out.nodes_.push_back(list);
-        } else {
-          index = add(list);
-        }
-        out.open_.push_back({index, kNoNode});
-        ++p;
-        break;
-      }
-      case ByteClass::close: {
-        if (out.open_.empty()) {
-          fail(p, "unbalanced ')'");
-          return out.error_.value();
-        }
-        Node& list = out.nodes_[out.open_.back().list];
-        list.text = std::string_view(list.text.data(), static_cast<std::size_t>(p + 1 - list.text.data()));
-        const std::uint32_t index = out.open_.back().list;
-        out.open_.pop_back();
-        if (out.open_.empty()) {
-          if (last_root == kNoNode) out.first_root_ = index; else out.nodes_[last_root].next_sibling = index;
-          last_root = index;
-          ++out.root_count_;
-        }
-        ++p;
-        break;
-      }
-      case ByteClass::semicolon:
-        while (p < end && *p != '\n' && *p != '\0') ++p;
-        break;
-      case ByteClass::dquote: {
-        const char* open_quote = p++;
-        bool escaped = false;
-        const char* start = p;
-        while (p < end && *p != '"') {
-          if (*p == '\0') {
-            fail(p, "NUL byte");
-            return out.error_.value();
-          }
-          if (*p == '\\' && p + 1 < end && is_escapable(p[1])) {
-            escaped = true;
-            ++p;
-          }
+  Status run() {
+    const char* p = begin_;
+    while (p < end_) {
+      switch (class_of(*p)) {
+        case ByteClass::space:
           ++p;
-        }
-        if (p >= end) {
-          fail(open_quote, "unterminated quoted string");
-          return out.error_.value();
-        }
-        Node atom;
-        atom.text = std::string_view(start, static_cast<std::size_t>(p - start));
-        atom.quoted = true;
-        atom.escaped = escaped;
-        add(atom);
-        ++p;
-        break;
+          break;
+        case ByteClass::open:
+          if (doc_.open_.size() >= max_depth_) return fail(p, "nesting too deep");
+          open_list(p++);
+          break;
+        case ByteClass::close:
+          if (doc_.open_.empty()) return fail(p, "unbalanced ')'");
+          close_list(p++);
+          break;
+        case ByteClass::semicolon:
+          while (p < end_ && *p != '\n' && *p != '\0') ++p;
+          break;
+        case ByteClass::dquote:
+          if (const Status s = quoted(p); !s) return s;
+          break;
+        case ByteClass::atom:
+        case ByteClass::backslash:
+          p = atom(p);
+          break;
+        case ByteClass::nul:
+          return fail(p, "NUL byte");
+        case ByteClass::squote:
+          return fail(p, "quote prefix not supported");
+        case ByteClass::control:
+          return fail(p, "control byte");
       }
-      case ByteClass::atom:
-      case ByteClass::backslash: {
-        const char* start = p;
-        bool escaped = false;
-        while (p < end) {
-          const ByteClass k = class_of(*p);
-          if (k == ByteClass::atom || k == ByteClass::semicolon) {
-            ++p;
-          } else if (k == ByteClass::backslash) {
-            if (p + 1 < end && is_escapable(p[1])) {
-              escaped = true;
-              p += 2;
-            } else {
-              ++p;
-            }
-          } else {
-            break;
-          }
-        }
-        Node atom;
-        atom.text = std::string_view(start, static_cast<std::size_t>(p - start));
-        atom.escaped = escaped;
-        add(atom);
-        break;
-      }
-      case ByteClass::nul:
-        fail(p, "NUL byte");
-        return out.error_.value();
-      case ByteClass::squote:
-        fail(p, "quote prefix not supported");
-        return out.error_.value();
-      case ByteClass::control:
-        fail(p, "control byte");
-        return out.error_.value();
     }
+    if (!doc_.open_.empty()) return fail(doc_.nodes_[root_start_].text.data(), "unclosed '('");
+    return {};
   }
-  if (!out.open_.empty()) {
-    const char* at = out.nodes_[root_start].text.data();
-    fail(at, "unclosed '('");
-    return out.error_.value();
+
+ private:
+  Status fail(const char* at, std::string_view reason) {
+    const Error error{static_cast<std::size_t>(at - begin_), reason};
+    if (!doc_.open_.empty()) doc_.node_count_ = root_start_;  // drop the incomplete top-level list
+    doc_.error_ = error;
+    return error;
   }
-  return {};
+
+  std::uint32_t push(const Node& node) {
+    if (doc_.node_count_ == doc_.nodes_.size()) doc_.nodes_.resize(std::max<std::size_t>(64, 2 * doc_.nodes_.size()));
+    doc_.nodes_[doc_.node_count_] = node;
+    return doc_.node_count_++;
+  }
+
+  void link_root(std::uint32_t index) {
+    if (last_root_ == kNoNode) doc_.first_root_ = index; else doc_.nodes_[last_root_].next_sibling = index;
+    last_root_ = index;
+    ++doc_.root_count_;
+  }
+
+  // Links a new node into the open list, or into the root chain for a top-level atom.
+  void add(const Node& node) {
+    const std::uint32_t index = push(node);
+    if (doc_.open_.empty()) return link_root(index);
+    Document::OpenList& parent = doc_.open_.back();
+    Node& list = doc_.nodes_[parent.list];
+    if (parent.last_child == kNoNode) list.first_child = index; else doc_.nodes_[parent.last_child].next_sibling = index;
+    parent.last_child = index;
+    ++list.child_count;
+  }
+
+  void open_list(const char* p) {
+    Node list;
+    list.kind = NodeKind::list;
+    list.text = std::string_view(p, 1);
+    std::uint32_t index;
+    if (doc_.open_.empty()) {
+      // Top-level lists join the root chain only when complete.
+      index = push(list);
+      root_start_ = index;
+    } else {
+      index = doc_.node_count_;
+      add(list);
+    }
+    doc_.open_.push_back({index, kNoNode});
+  }
+
+  void close_list(const char* p) {
+    const std::uint32_t index = doc_.open_.back().list;
+    Node& list = doc_.nodes_[index];
+    list.text = std::string_view(list.text.data(), static_cast<std::size_t>(p + 1 - list.text.data()));
+    doc_.open_.pop_back();
+    if (doc_.open_.empty()) link_root(index);
+  }
+
+  Status quoted(const char*& p) {
+    const char* open_quote = p++;
+    bool escaped = false;
+    const char* start = p;
+    while (p < end_ && *p != '"') {
+      if (*p == '\0') return fail(p, "NUL byte");
+      if (*p == '\\' && p + 1 < end_ && is_escapable(p[1])) {
+        escaped = true;
+        ++p;
+      }
+      ++p;
+    }
+    if (p >= end_) return fail(open_quote, "unterminated quoted string");
+    Node atom;
+    atom.text = std::string_view(start, static_cast<std::size_t>(p - start));
+    atom.quoted = true;
+    atom.escaped = escaped;
+    add(atom);
+    ++p;
+    return {};
+  }
+
+  const char* atom(const char* p) {
+    const char* start = p;
+    bool escaped = false;
+    while (p < end_) {
+      const ByteClass k = class_of(*p);
+      if (k == ByteClass::atom || k == ByteClass::semicolon) {
+        ++p;
+      } else if (k == ByteClass::backslash) {
+        const bool escape = p + 1 < end_ && is_escapable(p[1]);
+        escaped |= escape;
+        p += escape ? 2 : 1;
+      } else {
+        break;
+      }
+    }
+    Node node;
+    node.text = std::string_view(start, static_cast<std::size_t>(p - start));
+    node.escaped = escaped;
+    add(node);
+    return p;
+  }
+
+  Document& doc_;
+  const char* const begin_;
+  const char* const end_;
+  const std::size_t max_depth_;
+  std::uint32_t last_root_ = kNoNode;
+  std::uint32_t root_start_ = 0;  // node index where the current top-level list began
+};
+
+Status parse_sexp(std::string_view frame, Document& out, const SexpLimits& limits) {
+  return SexpParser(frame, out, limits).run();
 }
 
 Document parse_sexp(std::string_view frame, const SexpLimits& limits) {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <iterator>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -124,15 +125,16 @@ class Document {
   // The complete top-level expressions (lists and atoms), in frame order.
   ListView roots() const { return {this, first_root_}; }
   std::size_t root_count() const { return root_count_; }
-  const std::vector<Node>& nodes() const { return nodes_; }
+  std::span<const Node> nodes() const { return {nodes_.data(), node_count_}; }
   std::string_view frame() const { return frame_; }
   // Why parsing stopped early; nullopt if the whole frame was read.
   const std::optional<Error>& error() const { return error_; }
 
  private:
-  friend Status parse_sexp(std::string_view frame, Document& out, const SexpLimits& limits);
+  friend class SexpParser;
   std::string_view frame_;
-  std::vector<Node> nodes_;
+  std::vector<Node> nodes_;  // grows to the high-water mark; node_count_ are in use
+  std::uint32_t node_count_ = 0;
   std::uint32_t first_root_ = kNoNode;
   std::size_t root_count_ = 0;
   std::optional<Error> error_;
