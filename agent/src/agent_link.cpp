@@ -132,6 +132,10 @@ class Session {
       if (std::optional<std::string_view> frame = agent_.decoder().next()) {
         Result<CycleOutput> output = trial_.on_percept(*frame);
         if (!output.ok()) return output.error();
+        if (trial_.phase() != logged_phase_) {
+          logged_phase_ = trial_.phase();
+          spdlog::debug("percept {}: phase {}", trial_.percepts(), to_string(logged_phase_));
+        }
         for (const std::string& trainer : output->trainer_frames) {
           Result<bool> sent = monitor_.send(trainer);
           if (!sent.ok()) return sent;
@@ -179,6 +183,7 @@ class Session {
   FramedSocket monitor_;
   bool has_monitor_ = false;
   int bad_monitor_frames_ = 0;
+  Phase logged_phase_ = Phase::awaiting_first_percept;
 };
 
 }  // namespace

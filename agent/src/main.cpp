@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "gaitforge/agent/agent_link.hpp"
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "run seed (the agent draws no random numbers; kept for the evaluation template)");
   app.add_flag("-v,--verbose", verbose, "log every phase change");
   CLI11_PARSE(app, argc, argv);
+  spdlog::set_default_logger(spdlog::stderr_color_st("gaitforge-agent"));  // stdout stays free for callers
   spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info);
   (void)sync;
   (void)seed;

@@ -13,6 +13,12 @@ gaitforge_add_test(agent_tests
   LABELS agent
   TIMEOUT 60)
 
+gaitforge_add_test(agent_end_to_end_tests
+  SOURCES end_to_end_test.cpp
+  LIBS tomlplusplus::tomlplusplus fmt::fmt
+  LABELS agent
+  TIMEOUT 120)
+
 if(GAITFORGE_BENCHMARKS)
   add_executable(agent_bench agent_bench.cpp)
   target_link_libraries(agent_bench PRIVATE gaitforge_agent fmt::fmt benchmark::benchmark)
