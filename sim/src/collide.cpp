@@ -56,7 +56,7 @@ void collide_geoms(World::State& s, dGeomID g1, dGeomID g2) {
   dBodyID b1 = dGeomGetBody(g1);
   dBodyID b2 = dGeomGetBody(g2);
   if (!b1 && !b2) return;
-  if (b1 && b2 && dAreConnected(b1, b2)) return;
+  if (b1 && b2 && dAreConnectedExcluding(b1, b2, dJointTypeContact)) return;
   const auto* t1 = static_cast<const GeomTag*>(dGeomGetData(g1));
   const auto* t2 = static_cast<const GeomTag*>(dGeomGetData(g2));
   dContact contact[kMaxContactsPerPair];

@@ -68,13 +68,14 @@ TEST(SimEffector, LimitsStopTheJointAndTheRangeRuleKeepsTheOldVelocity) {
     step(r.world);
     highest = std::max(highest, r.angle(J::neck_yaw));
   }
-  EXPECT_LT(highest, 120 + 6 * kStepS * 180 / 3.14159265 + 1);
+  // At most one cycle's motion past the stop, then the stop (bounce 1) throws it back.
+  EXPECT_LT(highest, 120 + 6 * kStepS * 180 / 3.14159265 + 0.1);
   EXPECT_GT(r.angle(J::neck_yaw), 110);
-  if (r.angle(J::neck_yaw) >= 120) {
-    // At or beyond the stop a new command is dropped: the previous velocity stays.
-    set_joint_velocity(r.world, r.id, J::neck_yaw, 0);
-    EXPECT_DOUBLE_EQ(motor_velocity_rad_s(r.world, r.id, J::neck_yaw), 6);
-  }
+  for (int k = 0; k < 10 && r.angle(J::neck_yaw) <= 120; ++k) step(r.world);
+  ASSERT_GT(r.angle(J::neck_yaw), 120);
+  // Beyond the stop a new command is dropped: the previous velocity stays.
+  set_joint_velocity(r.world, r.id, J::neck_yaw, 0);
+  EXPECT_DOUBLE_EQ(motor_velocity_rad_s(r.world, r.id, J::neck_yaw), 6);
   // Strictly inside the range it is written.
   Robot0 fresh;
   set_joint_velocity(fresh.world, fresh.id, J::neck_yaw, -0.5);
