@@ -169,6 +169,16 @@ TEST_F(AgentEndToEnd, Table1GaitRunsItsTrialAndWritesTheFitnessFile) {
     EXPECT_NEAR(sim_time_s, 11.0, 0.03);
   }
   EXPECT_GT(*f["theta_rad_s"].value<double>(), 0.0);  // it moved
+  // The plot script draws the paper's Fig. 4 and 5 from this trace.
+  const fs::path script = fs::path(GAITFORGE_SOURCE_DIR) / "tools" / "plot_trace.py";
+  if (fs::exists("/usr/bin/python3")) {
+    Child plot = Child::spawn({"/usr/bin/python3", script.string(), (dir_ / "trace.csv").string(), "--out",
+                               (dir_ / "plot").string()},
+                              false, dir_ / "plot.err");
+    EXPECT_EQ(plot.wait(), 0) << slurp(dir_ / "plot.err");
+    EXPECT_GT(fs::file_size(dir_ / "plot-fig4.png"), 1000u);
+    EXPECT_GT(fs::file_size(dir_ / "plot-fig5.png"), 1000u);
+  }
   std::cout << "Table 1: fell=" << fell << " after " << sim_time_s << " s, distance "
             << *f["distance_m"].value<double>() << " m, d_ball " << *f["d_ball_m"].value<double>() << " m\n";
 }
