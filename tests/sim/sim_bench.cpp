@@ -2,6 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <ctime>
 
 #include "gaitforge/sim/sim.hpp"
 #include "world_state.hpp"
@@ -43,25 +44,30 @@ void BM_OneNaoGait(benchmark::State& state) {
 }
 BENCHMARK(BM_OneNaoGait);
 
-// The same world and gait, but only ODE's dWorldStep is timed (the rest runs untimed).
+// The same world and gait, but only ODE's dWorldStep is timed (the rest runs untimed), by this
+// thread's CPU clock, so that other processes on the machine do not count.
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
 void BM_OneNaoGaitWorldStepOnly(benchmark::State& state) {
   World world;
   const RobotId r = *add_robot(world, 0, {{0, 0, 0.386}, 0});
   auto& s = world.state();
   std::int64_t k = 0;
   for (auto _ : state) {
-    state.PauseTiming();
     drive(world, r, k++);
     collide(s);
-    state.ResumeTiming();
+    const double start = thread_cpu_s();
     dWorldStep(s.world, kStepS);
-    state.PauseTiming();
+    state.SetIterationTime(thread_cpu_s() - start);
     dJointGroupEmpty(s.contacts);
-    state.ResumeTiming();
   }
   report(state);
 }
-BENCHMARK(BM_OneNaoGaitWorldStepOnly);
+BENCHMARK(BM_OneNaoGaitWorldStepOnly)->UseManualTime();
 
 // Everything but the solver: pre-step, collisions, FRP, bookkeeping, and a vision percept every
 // third cycle, for the one walking NAO.
