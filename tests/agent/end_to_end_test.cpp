@@ -164,7 +164,7 @@ TEST_F(AgentEndToEnd, Table1GaitRunsItsTrialAndWritesTheFitnessFile) {
   if (fell) {
     EXPECT_LT(sim_time_s, 11.0);
     EXPECT_NEAR(*f["fell_at_s"].value<double>(), sim_time_s, 1e-9);
-    EXPECT_NEAR(*f["fitness"].value<double>(), *f["d_ball_m"].value<double>() + *f["theta_rad_s"].value<double>() + 10.0, 1e-9);
+    EXPECT_NEAR(*f["fitness"].value<double>(), *f["d_ball_m"].value<double>() + *f["theta_rad_s"].value<double>() + 15.0, 1e-9);
   } else {
     EXPECT_NEAR(sim_time_s, 11.0, 0.03);
   }

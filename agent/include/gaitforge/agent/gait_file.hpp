@@ -20,7 +20,7 @@ struct TrialSettings {
   double start_yaw_deg = 0.0;  // 0 faces global +x, counter-clockwise seen from above
   double ball_x_m = 2.0;
   double ball_y_m = 0.0;
-  double fall_penalty = 10.0;  // added to the fitness of a trial that ends in a fall
+  double fall_penalty = 15.0;  // added on a fall: the whole start distance, so a fall never beats standing
   std::uint64_t seed = 0;
 };
 
