@@ -128,6 +128,11 @@ std::unique_ptr<Robot> build_robot(World::State& s, int slot, int type, const Pl
   return robot;
 }
 
+// ODE aborts on non-finite geometry inside collision detection.
+bool finite(const Placement& where) {
+  return where.torso_position_m.allFinite() && std::isfinite(where.yaw_deg);
+}
+
 const Hinge* hinge_of(const World& world, RobotId robot, nao::JointId joint) {
   const Hinge& h = robot_ref(world.state(), robot).hinges[static_cast<std::size_t>(nao::index(joint))];
   return h.joint ? &h : nullptr;
@@ -148,7 +153,7 @@ void destroy_robot(Robot& robot) {
 }
 
 std::optional<RobotId> add_robot(World& world, int robot_type, const Placement& where) {
-  if (robot_type < 0 || robot_type >= nao::kRobotTypeCount) return std::nullopt;
+  if (robot_type < 0 || robot_type >= nao::kRobotTypeCount || !finite(where)) return std::nullopt;
   auto& s = world.state();
   for (int slot = 0; slot < kMaxRobots; ++slot) {
     auto& entry = s.robots[static_cast<std::size_t>(slot)];
@@ -180,7 +185,8 @@ std::vector<RobotId> robots(const World& world) {
 
 int robot_type(const World& world, RobotId robot) { return robot_ref(world.state(), robot).type; }
 
-void place_robot(World& world, RobotId robot, const Placement& where) {
+bool place_robot(World& world, RobotId robot, const Placement& where) {
+  if (!finite(where)) return false;
   Robot& r = robot_ref(world.state(), robot);
   const dBodyID torso = r.parts.front().body;
   const Eigen::Vector3d torso_pos = to_eigen(dBodyGetPosition(torso));
@@ -195,6 +201,7 @@ void place_robot(World& world, RobotId robot, const Placement& where) {
     dBodySetLinearVel(p.body, 0, 0, 0);
     dBodySetAngularVel(p.body, 0, 0, 0);
   }
+  return true;
 }
 
 void set_joint_velocity(World& world, RobotId robot, nao::JointId joint, double velocity_rad_s) {

@@ -112,6 +112,20 @@ TEST(SimEffector, NonZeroCommandWakesASleepingRobot) {
   EXPECT_FALSE(robot_truth(world, id).asleep);
 }
 
+TEST(SimEffector, NonFinitePlacementsAreRefused) {
+  World world;
+  const double nan = std::nan("");
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(add_robot(world, 0, {{nan, 0, 0.4}, 0}).has_value());
+  const RobotId id = *add_robot(world, 0);
+  EXPECT_FALSE(place_robot(world, id, {{0, 0, 0.4}, inf}));
+  EXPECT_FALSE(set_ball(world, {0, inf, 0}));
+  EXPECT_FALSE(set_ball(world, {0, 0, 1}, {nan, 0, 0}));
+  EXPECT_TRUE(set_ball(world, {0, 0, 1}));
+  step(world);
+  EXPECT_LT((robot_truth(world, id).torso.position_m - Eigen::Vector3d(0, -1, 1.5)).norm(), 0.01);
+}
+
 TEST(SimEffector, PlacementKeepsThePoseAndStopsTheRobot) {
   World world;
   const RobotId id = *add_robot(world, 0);

@@ -17,7 +17,8 @@ BallState ball(const World& world);
 
 // Puts the ball at `position_m` with `velocity_m_s` and no spin, and wakes it (the trainer's
 // ball command, the referee's placements). A new world has the ball at rest at (0, 0, r).
-void set_ball(World& world, const Eigen::Vector3d& position_m,
+// A non-finite value changes nothing and returns false.
+bool set_ball(World& world, const Eigen::Vector3d& position_m,
               const Eigen::Vector3d& velocity_m_s = Eigen::Vector3d::Zero());
 
 }  // namespace gaitforge::sim

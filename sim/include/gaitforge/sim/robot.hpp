@@ -31,7 +31,7 @@ struct Placement {
 // Builds a robot of `robot_type` (0-4) in the zero pose at `where` (default: the spawn pose
 // (0, -1, 1.5), identity orientation), in its own collision sub-space (no self-collision). Draws its
 // vision calibration offset from the world's seeded generator. Returns nullopt for an invalid type
-// or when kMaxRobots robots exist.
+// or when kMaxRobots robots exist, or for a non-finite placement.
 std::optional<RobotId> add_robot(World& world, int robot_type, const Placement& where = {});
 
 // Destroys the robot's bodies, joints and colliders. Unknown ids are ignored.
@@ -48,8 +48,8 @@ int robot_type(const World& world, RobotId robot);
 // every other body keeps its pose relative to the torso (joint angles kept); all linear and
 // angular velocities become zero. Acts at once. As on the real server the bodies are not woken:
 // a robot that had fallen asleep stays where it is put (even in the air) until a non-zero joint
-// command or a contact wakes it.
-void place_robot(World& world, RobotId robot, const Placement& where);
+// command or a contact wakes it. A non-finite position or yaw changes nothing and returns false.
+bool place_robot(World& world, RobotId robot, const Placement& where);
 
 // The hinge effector (PROTOCOL.md §5.3): `velocity_rad_s` is the joint motor's target velocity.
 // - clamped to +-nao::max_speed_rad_s(joint, type), written as SimSpark writes it, so +inf gives
