@@ -15,7 +15,7 @@ function(gaitforge_add_test name)
     GAITFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     GAITFORGE_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  set(labels ${T_LABELS})
+  set(labels ${name} ${T_LABELS})
   if(T_SANITIZE)
     list(APPEND labels sanitize)
     add_dependencies(sanitize_tests ${name})
