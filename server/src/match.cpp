@@ -306,7 +306,14 @@ void Match::trainer_frame(std::string_view frame) {
   for (const auto& warning : parsed.warnings) {
     spdlog::warn("trainer command ignored: {} at byte {}", warning.reason, warning.offset);
   }
-  for (const auto& command : parsed.commands) trainer_queue_.push_back(command);
+  for (const auto& command : parsed.commands) {
+    // killsim needs no cycle: an idle sync-mode server must obey it too.
+    if (std::holds_alternative<protocol::KillSim>(command)) {
+      spdlog::info("trainer: killsim");
+      kill_requested_ = true;
+    }
+    trainer_queue_.push_back(command);
+  }
 }
 
 Match::Agent* Match::agent_by_ref(const protocol::PlayerRef& ref) {
@@ -388,9 +395,6 @@ void Match::apply_trainer(const protocol::TrainerCommand& command) {
           if (c.left >= 0 && c.right >= 0) game_.set_score(c.left, c.right);
         } else if constexpr (std::is_same_v<T, protocol::RequestFullState>) {
           needs_full_frame_ = true;
-        } else if constexpr (std::is_same_v<T, protocol::KillSim>) {
-          spdlog::info("trainer: killsim");
-          kill_requested_ = true;
         }
       },
       command);

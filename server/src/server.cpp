@@ -60,6 +60,7 @@ struct Server::Impl {
   void drain_agent(AgentClient& client);
   void drain_monitors(bool read_now);
   void remove_closed();
+  bool awaited(const AgentClient& client) const;
   bool barrier_reached() const;
   void wait_for_barrier();
   void wait_until(Clock::time_point deadline);
@@ -179,6 +180,7 @@ void Server::Impl::service() {
     for (auto& [id, client] : agents) client.connection->check_timeouts(now);
     for (auto& monitor : monitors) monitor.connection->check_timeouts(now);
   }
+  if (match.kill_requested()) stopping = true;
   const auto before = agents.size() + monitors.size();
   remove_closed();
   stats.dropped_clients += static_cast<std::int64_t>(before - agents.size() - monitors.size());
@@ -186,7 +188,9 @@ void Server::Impl::service() {
 
 void Server::Impl::run_one_until(Clock::time_point deadline) {
   const Clock::time_point limit = std::min(deadline, Clock::now() + kTick);
-  io.run_one_until(limit);
+  // Wait for one event, then take every other one that is ready: a flood on one socket never
+  // starves the others.
+  if (io.run_one_until(limit) > 0) io.poll();
 }
 
 void Server::Impl::wait_until(Clock::time_point deadline) {
@@ -196,11 +200,12 @@ void Server::Impl::wait_until(Clock::time_point deadline) {
   }
 }
 
+bool Server::Impl::awaited(const AgentClient& client) const {
+  return client.awaiting_syn && !client.synced && client.connection->open() && match.has_body(client.id);
+}
+
 bool Server::Impl::barrier_reached() const {
-  return std::all_of(agents.begin(), agents.end(), [](const auto& entry) {
-    const AgentClient& client = entry.second;
-    return !client.awaiting_syn || client.synced || !client.connection->open();
-  });
+  return std::none_of(agents.begin(), agents.end(), [this](const auto& entry) { return awaited(entry.second); });
 }
 
 void Server::Impl::wait_for_barrier() {
@@ -211,8 +216,7 @@ void Server::Impl::wait_for_barrier() {
     const Clock::time_point now = Clock::now();
     bool dropped = false;
     for (auto& [id, client] : agents) {
-      if (client.awaiting_syn && !client.synced &&
-          now - client.awaiting_since > seconds(settings.timing.sync_timeout_s)) {
+      if (awaited(client) && now - client.awaiting_since > seconds(settings.timing.sync_timeout_s)) {
         client.connection->close(
             fmt::format("no (syn) for {} s in sync mode", settings.timing.sync_timeout_s));
         dropped = true;

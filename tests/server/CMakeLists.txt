@@ -2,3 +2,11 @@ gaitforge_add_test(server_logic_tests
   SOURCES game_test.cpp roster_test.cpp beam_test.cpp config_test.cpp
   LIBS gaitforge_server
   SANITIZE TIMEOUT 60)
+
+add_library(gaitforge_server_testing STATIC tcp_client.cpp)
+target_link_libraries(gaitforge_server_testing PUBLIC gaitforge_server)
+
+gaitforge_add_test(server_tcp_tests
+  SOURCES agent_port_test.cpp monitor_port_test.cpp fault_test.cpp
+  LIBS gaitforge_server_testing
+  SANITIZE TIMEOUT 120)

@@ -1,0 +1,203 @@
+// The agent port over real TCP: handshakes, percepts, sync mode, two teams (PROTOCOL.md §3-§6).
+#include <algorithm>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "gaitforge/protocol/percept.hpp"
+#include "tcp_client.hpp"
+
+namespace gaitforge::server::testing {
+namespace {
+
+protocol::Percept parse(const std::string& frame) {
+  auto parsed = protocol::parse_percept(frame);
+  EXPECT_TRUE(parsed.ok()) << frame;
+  return parsed.ok() ? *parsed : protocol::Percept{};
+}
+
+std::string receive_percept(TcpClient& client) {
+  auto frame = client.receive();
+  EXPECT_TRUE(frame.has_value()) << "no percept";
+  return frame.value_or("");
+}
+
+// The UT Austin Villa base agent's order (PROTOCOL.md §3.1).
+TEST(AgentPort, UtAustinVillaHandshakeGetsItsNumberOnceInTheThirdPercept) {
+  RunningServer server(test_settings());
+  TcpClient agent(server.agent_port());
+  agent.send_frame("(scene rsg/agent/nao/nao_hetero.rsg 0)(syn)");
+  std::vector<protocol::Percept> percepts;
+  for (int i = 0; i < 8; ++i) {
+    percepts.push_back(parse(receive_percept(agent)));
+    agent.send_frame(i == 0 ? "(init (unum 2)(teamname UTAustinVilla_Base))(syn)" : "(syn)");
+  }
+  const auto& first = percepts[0];
+  ASSERT_TRUE(first.game_state.has_value());
+  EXPECT_FALSE(first.game_state->unum.has_value());
+  EXPECT_EQ(first.game_state->play_mode, "BeforeKickOff");
+  EXPECT_TRUE(first.gyro.has_value());
+  EXPECT_TRUE(first.acc.has_value());
+  EXPECT_EQ(first.joints.size(), 22u);
+  EXPECT_TRUE(first.vision.has_value());  // the first percept is a vision cycle
+  for (std::size_t i = 0; i < percepts.size(); ++i) {
+    const auto& gs = *percepts[i].game_state;
+    if (i == 2) {
+      EXPECT_EQ(gs.unum, 2);
+      EXPECT_EQ(gs.team, "left");
+    } else {
+      EXPECT_FALSE(gs.unum.has_value()) << "percept " << i;
+    }
+  }
+}
+
+TEST(AgentPort, NaiveInitInTheSceneFrameIsDroppedAndALaterInitWorks) {
+  RunningServer server(test_settings());
+  TcpClient agent(server.agent_port());
+  agent.send_frame("(scene rsg/agent/nao/nao.rsg)(init (unum 1)(teamname naive))(syn)");
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_FALSE(parse(receive_percept(agent)).game_state->unum.has_value());
+    agent.send_frame(i == 4 ? "(init (unum 1)(teamname naive))(syn)" : "(syn)");
+  }
+  bool numbered = false;
+  for (int i = 0; i < 4 && !numbered; ++i) {
+    numbered = parse(receive_percept(agent)).game_state->unum == 1;
+    agent.send_frame("(syn)");
+  }
+  EXPECT_TRUE(numbered);
+}
+
+TEST(AgentPort, PerceptsEveryCycleSmallNeverRepeatedVisionEveryThird) {
+  RunningServer server(test_settings());
+  TcpClient agent(server.agent_port());
+  agent.send_frame("(scene rsg/agent/nao/nao.rsg)");
+  std::string previous;
+  double previous_time = 0.0;
+  for (int i = 0; i < 60; ++i) {
+    const std::string frame = receive_percept(agent);
+    EXPECT_LT(frame.size(), 16u * 1024u);
+    EXPECT_NE(frame, previous);
+    const protocol::Percept p = parse(frame);
+    ASSERT_TRUE(p.time_s.has_value());
+    if (i > 0) EXPECT_NEAR(*p.time_s - previous_time, 0.02, 1e-9);
+    EXPECT_EQ(p.vision.has_value(), i % 3 == 0) << "percept " << i;
+    // Wire format: predicates back to back, one space after the name, two decimals.
+    EXPECT_EQ(frame.rfind("(time (now ", 0), 0u);
+    EXPECT_NE(frame.find(")(GS ("), std::string::npos);
+    EXPECT_EQ(frame.find('\n'), std::string::npos);
+    previous = frame;
+    previous_time = *p.time_s;
+    agent.send_frame(i == 0 ? "(init (unum 1)(teamname t))(syn)" : "(lle4 -1)(syn)");
+  }
+}
+
+TEST(AgentPort, AVelocitySentInReplyToPerceptKShowsInPerceptKPlusTwo) {
+  RunningServer server(test_settings());
+  TcpClient agent(server.agent_port());
+  agent.send_frame("(scene rsg/agent/nao/nao.rsg)");
+  std::vector<double> neck;
+  for (int i = 0; i < 12; ++i) {
+    const protocol::Percept p = parse(receive_percept(agent));
+    const auto joint = std::find_if(p.joints.begin(), p.joints.end(), [](const auto& j) { return j.name == "hj1"; });
+    neck.push_back(joint->angle_deg);
+    agent.send_frame(i == 5 ? "(he1 1)(syn)" : "(syn)");
+  }
+  EXPECT_NEAR(neck[6], neck[5], 0.02);
+  EXPECT_NEAR(neck[7] - neck[6], 1.146, 0.05);  // 1 rad/s for 0.02 s
+}
+
+TEST(AgentPort, SyncModeRunsExactlyOneCycleForEachSyn) {
+  RunningServer server(test_settings());
+  TcpClient agent(server.agent_port());
+  agent.send_frame("(scene rsg/agent/nao/nao.rsg)");
+  constexpr int kSyns = 25;
+  int received = 0;
+  for (int i = 0; i < kSyns; ++i) {
+    receive_percept(agent);
+    ++received;
+    agent.send_frame("(syn)");
+  }
+  // The cycle that built the body and the one that sent the first percept needed no syn.
+  ASSERT_TRUE(server.wait_cycles(kSyns + 2));
+  EXPECT_TRUE(agent.receive(1000ms).has_value());
+  EXPECT_FALSE(agent.receive(300ms).has_value());
+  EXPECT_EQ(server.stats().cycles.load(), kSyns + 2);
+}
+
+TEST(AgentPort, NoCycleRunsBeforeTheFirstScene) {
+  RunningServer server(test_settings());
+  TcpClient agent(server.agent_port());
+  EXPECT_FALSE(agent.receive(300ms).has_value());
+  EXPECT_EQ(server.stats().cycles.load(), 0);
+}
+
+TEST(AgentPort, ASilentAgentIsDroppedAndTheOthersGoOn) {
+  Settings settings = test_settings();
+  settings.timing.sync_timeout_s = 0.3;
+  RunningServer server(settings);
+  TcpClient steady(server.agent_port());
+  TcpClient silent(server.agent_port());
+  steady.send_frame("(scene rsg/agent/nao/nao.rsg)");
+  silent.send_frame("(scene rsg/agent/nao/nao.rsg)");
+  // `silent` gets percepts but never sends a (syn).
+  int received = 0;
+  for (int i = 0; i < 40; ++i) {
+    if (!steady.receive(3000ms)) break;
+    ++received;
+    steady.send_frame("(syn)");
+  }
+  EXPECT_EQ(received, 40);
+  EXPECT_TRUE(silent.wait_closed(2000ms));
+  EXPECT_EQ(server.stats().agent_connections.load(), 1);
+}
+
+TEST(AgentPort, TwoTeamsSeveralAgentsSayAndHear) {
+  RunningServer server(test_settings());
+  std::vector<TcpClient> agents;
+  const std::vector<std::string> inits = {"(init (unum 1)(teamname A))", "(init (unum 2)(teamname A))",
+                                          "(init (unum 1)(teamname B))"};
+  for (std::size_t i = 0; i < inits.size(); ++i) {
+    agents.emplace_back(server.agent_port());
+    agents.back().send_frame("(scene rsg/agent/nao/nao.rsg)");
+  }
+  std::vector<std::set<std::string>> team_of(agents.size());
+  std::vector<std::vector<protocol::Hear>> heard(agents.size());
+  std::vector<int> percepts(agents.size(), 0);
+  // Agents whose bodies were built in different cycles are a percept apart: serve whoever has one.
+  constexpr int kPercepts = 14;
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (*std::min_element(percepts.begin(), percepts.end()) < kPercepts &&
+         std::chrono::steady_clock::now() < deadline) {
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      auto frame = agents[i].receive(5ms);
+      if (!frame) continue;
+      const protocol::Percept p = parse(*frame);
+      if (p.game_state->team) team_of[i].insert(*p.game_state->team);
+      for (const auto& h : p.hear) heard[i].push_back(h);
+      std::string reply = percepts[i] == 0 ? inits[i] : "";
+      // Agent 0 talks every cycle from its 4th percept on: a listener hears at most one per 2 cycles.
+      if (i == 0 && percepts[i] >= 4) reply += "(say msg" + std::to_string(percepts[i]) + ")";
+      agents[i].send_frame(reply + "(syn)");
+      ++percepts[i];
+    }
+  }
+  ASSERT_GE(*std::min_element(percepts.begin(), percepts.end()), kPercepts);
+  EXPECT_EQ(team_of[0], std::set<std::string>{"left"});
+  EXPECT_EQ(team_of[1], std::set<std::string>{"left"});
+  EXPECT_EQ(team_of[2], std::set<std::string>{"right"});
+  // The speaker hears itself every time, as "self".
+  ASSERT_GE(heard[0].size(), 6u);
+  EXPECT_FALSE(heard[0][0].direction_deg.has_value());
+  EXPECT_EQ(heard[0][0].team, "A");
+  // A teammate and an opponent hear it with a direction, at most every second cycle.
+  for (std::size_t listener : {1u, 2u}) {
+    ASSERT_GE(heard[listener].size(), 2u) << listener;
+    EXPECT_LE(heard[listener].size(), heard[0].size() / 2 + 1) << listener;
+    EXPECT_TRUE(heard[listener][0].direction_deg.has_value());
+    EXPECT_EQ(heard[listener][0].team, "A");
+    EXPECT_EQ(heard[listener][0].message.rfind("msg", 0), 0u);
+  }
+}
+
+}  // namespace
+}  // namespace gaitforge::server::testing

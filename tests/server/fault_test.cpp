@@ -1,0 +1,144 @@
+// Broken and hostile clients: each is dropped alone, the server and the other clients go on.
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "tcp_client.hpp"
+
+namespace gaitforge::server::testing {
+namespace {
+
+// A well-behaved sync-mode agent; step() is one percept and its (syn).
+struct GoodAgent {
+  explicit GoodAgent(std::uint16_t port) : client(port) { client.send_frame("(scene rsg/agent/nao/nao.rsg)"); }
+  bool step() {
+    if (!client.receive(3000ms)) return false;
+    client.send_frame("(he1 0.1)(syn)");
+    return true;
+  }
+  bool steps(int n) {
+    for (int i = 0; i < n; ++i) {
+      if (!step()) return false;
+    }
+    return true;
+  }
+  TcpClient client;
+};
+
+Settings fault_settings() {
+  Settings settings = test_settings();
+  settings.network.partial_frame_timeout_s = 0.3;
+  settings.network.send_stall_timeout_s = 0.5;
+  settings.timing.sync_timeout_s = 0.5;
+  settings.network.max_frame_bytes = 64 * 1024;
+  return settings;
+}
+
+long resident_kib() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+TEST(Faults, GarbageBytesDropOnlyThatClient) {
+  RunningServer server(fault_settings());
+  GoodAgent good(server.agent_port());
+  ASSERT_TRUE(good.steps(3));
+  TcpClient garbage(server.agent_port());
+  garbage.send_raw(std::string("\xff\xfe garbage that is no frame at all \x01\x02\x03", 40));
+  EXPECT_TRUE(garbage.wait_closed());
+  TcpClient monitor_garbage(server.monitor_port());
+  monitor_garbage.send_raw("GET / HTTP/1.1\r\nHost: x\r\n\r\n");
+  EXPECT_TRUE(monitor_garbage.wait_closed());
+  EXPECT_TRUE(good.steps(20));
+}
+
+TEST(Faults, ATwoGibibyteLengthPrefixIsRefusedAtOnce) {
+  RunningServer server(fault_settings());
+  GoodAgent good(server.agent_port());
+  ASSERT_TRUE(good.steps(3));
+  TcpClient hostile(server.agent_port());
+  hostile.send_raw(std::string("\x80\x00\x00\x00(syn)", 9));
+  EXPECT_TRUE(hostile.wait_closed(1000ms));
+  EXPECT_TRUE(good.steps(20));
+}
+
+TEST(Faults, HalfAFrameThenSilenceOrDisconnect) {
+  RunningServer server(fault_settings());
+  GoodAgent good(server.agent_port());
+  ASSERT_TRUE(good.steps(3));
+  {
+    TcpClient vanishing(server.agent_port());
+    vanishing.send_raw(std::string("\x00\x00\x00\x40(scene rsg/ag", 17));
+  }  // closed mid-frame
+  TcpClient stalling(server.monitor_port());
+  stalling.send_raw(std::string("\x00\x00\x00\x40(playMo", 11));
+  EXPECT_TRUE(stalling.wait_closed(3000ms));
+  EXPECT_TRUE(good.steps(20));
+  EXPECT_EQ(server.stats().agent_connections.load(), 1);
+}
+
+TEST(Faults, MalformedSexpressionsAreToleratedAsUpstream) {
+  RunningServer server(fault_settings());
+  GoodAgent good(server.agent_port());
+  ASSERT_TRUE(good.step());
+  // A stray ")" ends parsing of the frame, but (syn) before it counts; unknown commands warn.
+  for (int i = 0; i < 10; ++i) {
+    ASSERT_TRUE(good.client.receive(3000ms).has_value());
+    good.client.send_frame("(he1 abc)(bogus 1 2)(syn))((((");
+  }
+  EXPECT_EQ(server.stats().agent_connections.load(), 1);
+}
+
+TEST(Faults, AThousandConnectsAndDisconnectsLeaveNothingBehind) {
+  RunningServer server(fault_settings());
+  GoodAgent good(server.agent_port());
+  ASSERT_TRUE(good.steps(3));
+  const long before_kib = resident_kib();
+  for (int i = 0; i < 1000; ++i) {
+    TcpClient churn(i % 2 == 0 ? server.agent_port() : server.monitor_port());
+    if (i % 4 == 0) churn.send_frame("(scene rsg/agent/nao/nao.rsg)");
+    if (i % 10 == 0) ASSERT_TRUE(good.step());
+  }
+  ASSERT_TRUE(good.steps(10));
+  // The last closes may still be on their way; the good agent keeps the cycles going meanwhile.
+  for (int i = 0; i < 500 && (server.stats().agent_connections.load() != 1 ||
+                              server.stats().monitor_connections.load() != 0); ++i) {
+    ASSERT_TRUE(good.step());
+  }
+  EXPECT_EQ(server.stats().agent_connections.load(), 1);
+  EXPECT_EQ(server.stats().monitor_connections.load(), 0);
+#if !defined(__SANITIZE_ADDRESS__)
+  EXPECT_LT(resident_kib() - before_kib, 8 * 1024) << "resident memory grew";
+#endif
+}
+
+TEST(Faults, AClientThatNeverReadsIsDroppedAndSlowsNobody) {
+  Settings settings = fault_settings();
+  settings.timing.sync = false;  // fast mode: cycles as fast as the CPU allows
+  RunningServer server(settings);
+  TcpClient never_reads(server.monitor_port());
+  TcpClient agent_never_reads(server.agent_port());
+  agent_never_reads.send_frame("(scene rsg/agent/nao/nao.rsg)");
+  TcpClient reader(server.agent_port());
+  reader.send_frame("(scene rsg/agent/nao/nao.rsg)");
+  // Both stalled readers go once their send queue has not moved for the limit; the reader keeps
+  // getting every percept meanwhile.
+  int received = 0;
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (server.stats().dropped_clients.load() < 2 && std::chrono::steady_clock::now() < deadline) {
+    if (reader.receive(1000ms)) ++received;
+  }
+  EXPECT_EQ(server.stats().dropped_clients.load(), 2);
+  EXPECT_GT(received, 400);
+  EXPECT_EQ(server.stats().agent_connections.load(), 1);
+  EXPECT_EQ(server.stats().monitor_connections.load(), 0);
+  EXPECT_TRUE(reader.receive(3000ms).has_value());
+}
+
+}  // namespace
+}  // namespace gaitforge::server::testing

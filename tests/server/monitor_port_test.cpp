@@ -1,0 +1,177 @@
+// The monitor port over real TCP: full frame, deltas of the same tree, trainer commands
+// (PROTOCOL.md §8).
+#include <gtest/gtest.h>
+
+#include "gaitforge/protocol/monitor.hpp"
+#include "gaitforge/protocol/percept.hpp"
+#include "tcp_client.hpp"
+
+namespace gaitforge::server::testing {
+namespace {
+
+// An agent that answers every percept with (syn) plus `extra` once.
+struct SyncedAgent {
+  explicit SyncedAgent(std::uint16_t port, std::string init) : client(port) {
+    client.send_frame("(scene rsg/agent/nao/nao.rsg)");
+    pending = std::move(init);
+  }
+  bool step(const std::string& commands = "") {
+    if (!client.receive()) return false;
+    client.send_frame(pending + commands + "(syn)");
+    pending.clear();
+    return true;
+  }
+  TcpClient client;
+  std::string pending;
+};
+
+// Two agents whose bodies were built in different cycles are a percept apart: serve whoever has
+// one, until `percepts` arrived in all.
+bool pump(SyncedAgent& a, SyncedAgent& b, int percepts) {
+  int got = 0;
+  for (int round = 0; round < 400 && got < percepts; ++round) {
+    for (SyncedAgent* agent : {&a, &b}) {
+      if (!agent->client.receive(5ms)) continue;
+      agent->client.send_frame(agent->pending + "(syn)");
+      agent->pending.clear();
+      ++got;
+    }
+  }
+  return got >= percepts;
+}
+
+struct Monitor {
+  explicit Monitor(std::uint16_t port) : client(port) {}
+  // Applies the next frame; false on timeout or a frame the scene rejects.
+  bool next(protocol::MonitorFrameKind* kind = nullptr) {
+    auto payload = client.receive();
+    if (!payload) return false;
+    auto frame = protocol::parse_monitor_frame(*payload);
+    EXPECT_TRUE(frame.ok()) << payload->substr(0, 200);
+    if (!frame.ok()) return false;
+    if (kind != nullptr) *kind = frame->kind;
+    const protocol::Status applied = scene.apply(*frame);
+    EXPECT_TRUE(applied.ok()) << "delta does not match the last full tree";
+    return applied.ok();
+  }
+  TcpClient client;
+  protocol::MonitorScene scene;
+};
+
+TEST(MonitorPort, FullFrameOnConnectThenDeltasOfTheSameTreeAndAFullFrameForANewAgent) {
+  RunningServer server(test_settings());
+  Monitor monitor(server.monitor_port());
+  protocol::MonitorFrameKind kind{};
+  ASSERT_TRUE(monitor.next(&kind));
+  EXPECT_EQ(kind, protocol::MonitorFrameKind::full);
+  EXPECT_TRUE(protocol::find_ball(monitor.scene).has_value());
+
+  SyncedAgent agent(server.agent_port(), "(init (unum 1)(teamname Reds))");
+  int fulls = 0;
+  int deltas = 0;
+  for (int i = 0; i < 30; ++i) {
+    ASSERT_TRUE(agent.step());
+    if (i % 2 == 1) {
+      ASSERT_TRUE(monitor.next(&kind));
+      (kind == protocol::MonitorFrameKind::full ? fulls : deltas) += 1;
+    }
+  }
+  EXPECT_GE(fulls, 1);  // body built, team colours
+  EXPECT_GE(deltas, 10);
+  const auto found = protocol::find_agent(monitor.scene, protocol::FieldSide::left, 1);
+  ASSERT_TRUE(found.has_value());
+  EXPECT_EQ(protocol::robot_meshes(monitor.scene, *found).size(), 12u);  // body, head, 4 arm and 6 leg meshes
+
+  // A second agent is a structural change: the next frame is full.
+  SyncedAgent second(server.agent_port(), "(init (unum 1)(teamname Blues))");
+  ASSERT_TRUE(pump(agent, second, 6));
+  bool saw_full = false;
+  for (int i = 0; i < 4 && !saw_full; ++i) {
+    ASSERT_TRUE(monitor.next(&kind));
+    saw_full = kind == protocol::MonitorFrameKind::full;
+  }
+  EXPECT_TRUE(saw_full);
+}
+
+TEST(MonitorPort, TrainerCommandsMoveBallAndRobotAndSetThePlayMode) {
+  RunningServer server(test_settings());
+  Monitor monitor(server.monitor_port());
+  ASSERT_TRUE(monitor.next());
+  SyncedAgent agent(server.agent_port(), "(init (unum 3)(teamname Reds))");
+  for (int i = 0; i < 6; ++i) ASSERT_TRUE(agent.step());
+  // Written before the agent's (syn): takes effect in the cycle that syn releases.
+  monitor.client.send_frame("(ball (pos 3 -2 0.042))(agent (team Left)(unum 3)(move -5 1 0.4 -90))(playMode PlayOn)");
+  for (int i = 0; i < 10; ++i) {
+    ASSERT_TRUE(agent.step());
+    if (i % 2 == 1) ASSERT_TRUE(monitor.next());
+  }
+  const auto ball = protocol::find_ball(monitor.scene);
+  ASSERT_TRUE(ball.has_value());
+  const auto ball_at = protocol::translation(monitor.scene.nodes()[*ball].world);
+  EXPECT_NEAR(ball_at[0], 3.0, 0.01);
+  EXPECT_NEAR(ball_at[1], -2.0, 0.01);
+  const auto robot = protocol::find_agent(monitor.scene, protocol::FieldSide::left, 3);
+  ASSERT_TRUE(robot.has_value());
+  const auto meshes = protocol::robot_meshes(monitor.scene, *robot);
+  ASSERT_FALSE(meshes.empty());
+  const auto torso = protocol::translation(meshes.front().body_world);
+  EXPECT_NEAR(torso[0], -5.0, 0.05);
+  EXPECT_NEAR(torso[1], 1.0, 0.05);
+  EXPECT_EQ(monitor.scene.state().play_mode, 3);  // PlayOn
+}
+
+TEST(MonitorPort, BeamActsBeforeKickOffButNotInPlayOn) {
+  RunningServer server(test_settings());
+  Monitor monitor(server.monitor_port());
+  ASSERT_TRUE(monitor.next());
+  SyncedAgent agent(server.agent_port(), "(init (unum 1)(teamname Reds))");
+  for (int i = 0; i < 4; ++i) ASSERT_TRUE(agent.step());
+  ASSERT_TRUE(agent.step("(beam -4 2 0)"));
+  for (int i = 0; i < 8; ++i) {
+    ASSERT_TRUE(agent.step());
+    if (i % 2 == 1) ASSERT_TRUE(monitor.next());
+  }
+  auto torso_xy = [&] {
+    const auto robot = protocol::find_agent(monitor.scene, protocol::FieldSide::left, 1);
+    EXPECT_TRUE(robot.has_value());
+    return protocol::translation(protocol::robot_meshes(monitor.scene, *robot).front().body_world);
+  };
+  EXPECT_NEAR(torso_xy()[0], -4.0, 0.06);
+  EXPECT_NEAR(torso_xy()[1], 2.0, 0.06);
+  monitor.client.send_frame("(playMode PlayOn)");
+  ASSERT_TRUE(agent.step());
+  ASSERT_TRUE(agent.step("(beam -8 -3 0)"));
+  for (int i = 0; i < 8; ++i) {
+    ASSERT_TRUE(agent.step());
+    if (i % 2 == 1) ASSERT_TRUE(monitor.next());
+  }
+  EXPECT_NEAR(torso_xy()[0], -4.0, 0.1);
+  EXPECT_NEAR(torso_xy()[1], 2.0, 0.1);
+}
+
+TEST(MonitorPort, KillRemovesTheRobotAndKillsimStopsTheServer) {
+  RunningServer server(test_settings());
+  Monitor monitor(server.monitor_port());
+  ASSERT_TRUE(monitor.next());
+  SyncedAgent victim(server.agent_port(), "(init (unum 4)(teamname Reds))");
+  SyncedAgent other(server.agent_port(), "(init (unum 5)(teamname Reds))");
+  ASSERT_TRUE(pump(victim, other, 8));
+  monitor.client.send_frame("(kill (team Left)(unum 4))");
+  ASSERT_TRUE(pump(victim, other, 10));
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_TRUE(other.step());
+    ASSERT_TRUE(other.step());
+    ASSERT_TRUE(monitor.next());
+  }
+  // The killed agent keeps its socket but has no body: no percepts, not in the scene.
+  int late_percepts = 0;
+  while (victim.client.receive(200ms)) ++late_percepts;
+  EXPECT_LE(late_percepts, 1);
+  EXPECT_FALSE(protocol::find_agent(monitor.scene, protocol::FieldSide::left, 4).has_value());
+  EXPECT_TRUE(protocol::find_agent(monitor.scene, protocol::FieldSide::left, 5).has_value());
+  monitor.client.send_frame("(killsim)");
+  EXPECT_TRUE(monitor.client.wait_closed(3000ms));
+}
+
+}  // namespace
+}  // namespace gaitforge::server::testing
