@@ -10,3 +10,9 @@ gaitforge_add_test(server_tcp_tests
   SOURCES agent_port_test.cpp monitor_port_test.cpp fault_test.cpp
   LIBS gaitforge_server_testing
   SANITIZE TIMEOUT 120)
+
+gaitforge_add_test(server_program_tests
+  SOURCES program_test.cpp determinism_test.cpp
+  LIBS gaitforge_server_testing
+  SANITIZE TIMEOUT 120)
+add_dependencies(server_program_tests gaitforge-server)
