@@ -16,3 +16,9 @@ gaitforge_add_test(server_program_tests
   LIBS gaitforge_server_testing
   SANITIZE TIMEOUT 120)
 add_dependencies(server_program_tests gaitforge-server)
+
+gaitforge_add_test(server_match_tests
+  SOURCES match_test.cpp
+  LIBS gaitforge_server
+  SANITIZE TIMEOUT 60)
+target_include_directories(server_match_tests PRIVATE ${CMAKE_SOURCE_DIR}/server/src)

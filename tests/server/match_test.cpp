@@ -1,0 +1,185 @@
+// The match without sockets: percept values against the sim, the monitor scene against the
+// recorded rcssserver3d stream.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "gaitforge/protocol/monitor.hpp"
+#include "gaitforge/protocol/percept.hpp"
+#include "match.hpp"
+
+namespace gaitforge::server {
+namespace {
+
+std::vector<std::string> fixture_lines(const std::string& name) {
+  std::ifstream in(std::string(GAITFORGE_FIXTURES_DIR) + "/" + name);
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(in, line)) lines.push_back(line);
+  return lines;
+}
+
+protocol::Percept percept_of(const Match& match, AgentId id) {
+  const std::string* text = match.percept(id);
+  EXPECT_NE(text, nullptr);
+  auto parsed = protocol::parse_percept(text != nullptr ? *text : "");
+  EXPECT_TRUE(parsed.ok());
+  return parsed.ok() ? *parsed : protocol::Percept{};
+}
+
+double round2(double v) { return std::round(v * 100.0) / 100.0; }
+
+// A robot that did init as team "ref", unum 1.
+struct Fixture {
+  explicit Fixture(Settings settings = {}) : match(settings) {
+    id = match.connect_agent();
+    match.agent_frame(id, "(scene rsg/agent/nao/nao.rsg)");
+    match.step();
+    match.agent_frame(id, "(init (unum 1)(teamname ref))");
+    match.step();
+  }
+  Match match;
+  AgentId id = 0;
+};
+
+TEST(Match, PerceptValuesAreTheSimsRoundedToTwoDecimals) {
+  Fixture f;
+  f.match.agent_frame(f.id, "(lle4 -1)(rae1 2)");
+  for (int i = 0; i < 5; ++i) f.match.step();
+  const protocol::Percept p = percept_of(f.match, f.id);
+  const sim::RobotId robot = *f.match.robot_of(f.id);
+  const sim::RobotSensors sensors = sim::read_sensors(f.match.world(), robot);
+  ASSERT_EQ(p.joints.size(), 22u);
+  for (const auto& joint : p.joints) {
+    const auto id = nao::joint_by_perceptor(joint.name);
+    ASSERT_TRUE(id.has_value()) << joint.name;
+    EXPECT_DOUBLE_EQ(joint.angle_deg, round2(sensors.angle_deg[static_cast<std::size_t>(nao::index(*id))])) << joint.name;
+  }
+  EXPECT_DOUBLE_EQ(p.gyro->rate_deg_s[0], round2(sensors.gyro_deg_s.x()));
+  EXPECT_DOUBLE_EQ(p.acc->acc_m_s2[2], round2(sensors.acc_m_s2.z()));
+  EXPECT_DOUBLE_EQ(*p.time_s, round2(sim::time_s(f.match.world())));
+  const auto knee = std::find_if(p.joints.begin(), p.joints.end(), [](const auto& j) { return j.name == "llj4"; });
+  EXPECT_LT(knee->angle_deg, -1.0);  // bent by the command
+  for (const auto& frp : p.force_resistance) {
+    const auto index = frp.name == "rf" ? 0 : 1;
+    EXPECT_DOUBLE_EQ(frp.f_n[2], round2(sensors.frp[static_cast<std::size_t>(index)].force_n.z())) << frp.name;
+  }
+}
+
+TEST(Match, GroundTruthSensesWhenConfigured) {
+  Settings settings;
+  settings.senses = {true, true, true};
+  Fixture f(settings);
+  std::optional<protocol::Vision> vision;
+  for (int i = 0; i < 3 && !vision; ++i) {
+    f.match.step();
+    vision = percept_of(f.match, f.id).vision;
+  }
+  ASSERT_TRUE(vision.has_value());
+  ASSERT_TRUE(vision->mypos_m.has_value());
+  ASSERT_TRUE(vision->myorien_deg.has_value());
+  ASSERT_TRUE(vision->ballpos_m.has_value());
+  const auto truth = sim::robot_truth(f.match.world(), *f.match.robot_of(f.id));
+  EXPECT_NEAR((*vision->mypos_m)[0], truth.torso.position_m.x(), 0.05);  // camera above the torso
+  EXPECT_NEAR((*vision->mypos_m)[1], truth.torso.position_m.y(), 0.05);
+  EXPECT_NEAR((*vision->ballpos_m)[0], 0.0, 0.01);
+  EXPECT_NEAR((*vision->ballpos_m)[2], 0.042, 0.01);
+  EXPECT_NEAR(*vision->myorien_deg, 0.0, 1.0);  // the line-up faces the opponent goal
+}
+
+// The shape of a scene tree: node kinds, meshes, materials and nesting, no numbers.
+std::string shape(const protocol::SceneNode& node) {
+  std::ostringstream out;
+  out << '(' << static_cast<int>(node.kind) << ' ' << node.load;
+  for (const auto& p : node.load_params) out << ' ' << p;
+  for (const auto& m : node.materials) out << ' ' << m;
+  out << node.material << (node.transparent ? " T" : "");
+  if (node.visible) out << " v" << *node.visible;
+  for (const auto& child : node.children) out << shape(child);
+  out << ')';
+  return out.str();
+}
+
+std::vector<std::string> shapes(const protocol::MonitorFrame& frame) {
+  std::vector<std::string> out;
+  for (const auto& node : frame.nodes) out.push_back(shape(node));
+  return out;
+}
+
+TEST(Match, MonitorFramesHaveTheRecordedTreeNodeOrderAndItems) {
+  // monitor.txt frame 3: full state after init of team "ref", unum 1; frame 4: the first delta.
+  const auto recorded = fixture_lines("monitor.txt");
+  ASSERT_GE(recorded.size(), 5u);
+  auto real_full = protocol::parse_monitor_frame(recorded[2]);
+  auto real_delta = protocol::parse_monitor_frame(recorded[3]);
+  ASSERT_TRUE(real_full.ok() && real_delta.ok());
+
+  Fixture f;
+  f.match.agent_frame(f.id, "(beam -3 0 0)");
+  f.match.step();
+  auto ours_full = protocol::parse_monitor_frame(f.match.full_monitor_frame());
+  f.match.step();
+  auto ours_delta = protocol::parse_monitor_frame(f.match.delta_monitor_frame());
+  ASSERT_TRUE(ours_full.ok() && ours_delta.ok());
+
+  EXPECT_EQ(shapes(*ours_full), shapes(*real_full));
+  EXPECT_EQ(shapes(*ours_delta), shapes(*real_delta));
+  EXPECT_EQ(ours_full->state.parameters, real_full->state.parameters);
+  EXPECT_EQ(ours_full->state.play_modes, real_full->state.play_modes);
+  EXPECT_EQ(ours_full->state.team_left, real_full->state.team_left);
+  EXPECT_EQ(ours_full->state.play_mode, real_full->state.play_mode);
+  // Static nodes carry the recorded numbers: lights, goals, walls, flags.
+  for (std::size_t i = 0; i < 14; ++i) {
+    std::function<void(const protocol::SceneNode&, const protocol::SceneNode&)> same =
+        [&](const protocol::SceneNode& a, const protocol::SceneNode& b) {
+          ASSERT_EQ(a.slt.has_value(), b.slt.has_value());
+          if (a.slt) {
+            for (std::size_t k = 0; k < 16; ++k) EXPECT_NEAR((*a.slt)[k], (*b.slt)[k], 1e-6) << "node " << i;
+          }
+          EXPECT_EQ(a.scale, b.scale);
+          ASSERT_EQ(a.children.size(), b.children.size());
+          for (std::size_t c = 0; c < a.children.size(); ++c) same(a.children[c], b.children[c]);
+        };
+    same(ours_full->nodes[i], real_full->nodes[i]);
+  }
+}
+
+TEST(Match, TrainerCommandsActAtTheNextStepInArrivalOrder) {
+  Fixture f;
+  f.match.trainer_frame("(ball (pos 1 1 0.042))(ball (pos 4 -3 0.042))(playMode PlayOn)");
+  EXPECT_EQ(f.match.game().play_mode(), PlayMode::before_kick_off);
+  f.match.step();
+  EXPECT_EQ(f.match.game().play_mode(), PlayMode::play_on);
+  EXPECT_NEAR(sim::ball(f.match.world()).position_m.x(), 4.0, 0.01);
+  f.match.trainer_frame("(agent (team Left)(unum 1)(move -13 0 0.4 -90))");
+  f.match.step();
+  const auto truth = sim::robot_truth(f.match.world(), *f.match.robot_of(f.id));
+  EXPECT_NEAR(truth.torso.position_m.x(), -13.0, 0.01);
+  EXPECT_NEAR(truth.torso.position_m.y(), 0.0, 0.01);
+  // Yaw -90 faces +x: the body's forward axis (+y) points along global +x.
+  EXPECT_NEAR(truth.torso.rotation.col(1).x(), 1.0, 0.01);
+}
+
+TEST(Match, InitFailuresLeaveTheRobotTeamlessHighAbove) {
+  Match match{Settings{}};
+  const AgentId a = match.connect_agent();
+  const AgentId b = match.connect_agent();
+  const AgentId c = match.connect_agent();
+  for (AgentId id : {a, b, c}) match.agent_frame(id, "(scene rsg/agent/nao/nao.rsg)");
+  match.step();
+  match.agent_frame(a, "(init (unum 1)(teamname A))");
+  match.agent_frame(b, "(init (unum 1)(teamname A))");  // taken
+  match.agent_frame(c, "(init (unum 1)(teamname B))");
+  match.step();
+  EXPECT_EQ(percept_of(match, a).game_state->team, "left");
+  EXPECT_FALSE(percept_of(match, b).game_state->team.has_value());
+  EXPECT_EQ(percept_of(match, c).game_state->team, "right");
+  EXPECT_GT(sim::robot_truth(match.world(), *match.robot_of(b)).torso.position_m.z(), 9.0);
+}
+
+}  // namespace
+}  // namespace gaitforge::server
