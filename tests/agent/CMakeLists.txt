@@ -10,13 +10,11 @@ gaitforge_add_test(agent_tests
     replay_test.cpp
   LIBS gaitforge_agent fmt::fmt Threads::Threads
   SANITIZE
-  LABELS agent
   TIMEOUT 60)
 
 gaitforge_add_test(agent_end_to_end_tests
   SOURCES end_to_end_test.cpp
   LIBS tomlplusplus::tomlplusplus fmt::fmt
-  LABELS agent
   TIMEOUT 120)
 
 if(GAITFORGE_BENCHMARKS)
