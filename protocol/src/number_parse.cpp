@@ -4,38 +4,12 @@
 #include <limits>
 #include <system_error>
 
+#include "decimal_fast_path.hpp"
 #include "gaitforge/protocol/sexp.hpp"
 
 namespace gaitforge::protocol {
 
 namespace {
-
-constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-
-// "[+-]digits[.digits]" with at most 15 digits: mantissa and power of ten are exact doubles, so
-// one division is correctly rounded (Clinger's fast path). Covers every number the server sends.
-bool parse_simple_decimal(std::string_view s, double& value) {
-  const char* p = s.data();
-  const char* const end = p + s.size();
-  bool negative = false;
-  if (p < end && (*p == '-' || *p == '+')) negative = *p++ == '-';
-  const char* const digits_start = p;
-  std::uint64_t mantissa = 0;
-  while (p < end && static_cast<unsigned>(*p - '0') < 10) mantissa = mantissa * 10 + static_cast<unsigned>(*p++ - '0');
-  std::ptrdiff_t digits = p - digits_start;
-  std::ptrdiff_t fraction_digits = 0;
-  if (p < end && *p == '.') {
-    const char* const fraction_start = ++p;
-    while (p < end && static_cast<unsigned>(*p - '0') < 10) mantissa = mantissa * 10 + static_cast<unsigned>(*p++ - '0');
-    fraction_digits = p - fraction_start;
-    digits += fraction_digits;
-  }
-  if (p != end || digits == 0 || digits > 15) return false;
-  const double magnitude = static_cast<double>(mantissa) / kPow10[fraction_digits];
-  value = negative ? -magnitude : magnitude;
-  return true;
-}
 
 // std::from_chars over [first, last) in `format`; on overflow/underflow gives +-inf / +-0 as strtod.
 const char* from_chars_like_strtod(const char* first, const char* last, double& value,
@@ -58,7 +32,7 @@ const char* from_chars_like_strtod(const char* first, const char* last, double& 
 
 double to_double_lenient(std::string_view atom) {
   double value = 0.0;
-  if (parse_simple_decimal(atom, value)) return value;
+  if (detail::parse_simple_decimal(atom, value)) return value;
   const char* p = atom.data();
   const char* const end = p + atom.size();
   bool negative = false;
@@ -76,7 +50,7 @@ double to_double_lenient(std::string_view atom) {
 
 std::optional<double> to_double_strict(std::string_view atom) {
   double value = 0.0;
-  if (parse_simple_decimal(atom, value)) return value;
+  if (detail::parse_simple_decimal(atom, value)) return value;
   const char* p = atom.data();
   const char* const end = p + atom.size();
   if (p < end && *p == '+') ++p;

@@ -97,16 +97,21 @@ struct Reader {
     return true;
   }
 
-  bool joint(NodeRef list, Percept& out) const {
-    JointAngle& j = out.joints.emplace_back();
+  // Joints reuse the elements (and name strings) of the previous frame: a NAO's joints come in
+  // the same order every cycle, so steady-state parsing copies no names.
+  bool joint(NodeRef list, Percept& out, std::size_t& used) const {
+    if (used == out.joints.size()) out.joints.emplace_back();
+    JointAngle& j = out.joints[used];
     // The common layout (HJ (n name) (ax value)) directly; find_list for any other order.
     NodeRef n = list.child(1);
     NodeRef ax = n.valid() ? n.next() : NodeRef{};
     if (!n.valid() || n.head() != "n") n = detail::find_list(list, "n");
     if (!ax.valid() || ax.head() != "ax") ax = detail::find_list(list, "ax");
-    if (detail::read_atom_value(n, j.name) && detail::read_value(ax, mode, j.angle_deg)) return true;
-    out.joints.pop_back();
-    return false;
+    if (!n.valid() || n.size() < 2 || !n.child(1).is_atom() || !detail::read_value(ax, mode, j.angle_deg)) return false;
+    const NodeRef name = n.child(1);
+    if (name.node().escaped || j.name != name.text()) detail::assign_atom(name, j.name);
+    ++used;
+    return true;
   }
 
   bool force(NodeRef list, Percept& out) const {
@@ -211,7 +216,6 @@ void clear(Percept& p) {
   p.hear.clear();
   p.gyro.reset();
   p.acc.reset();
-  p.joints.clear();
   p.force_resistance.clear();
   if (p.vision) {
     clear(*p.vision);
@@ -221,6 +225,13 @@ void clear(Percept& p) {
   p.unknown.clear();
 }
 
+// Trims the reused joint list to what this frame filled, however parsing ends.
+struct JointsUsed {
+  std::vector<JointAngle>& joints;
+  std::size_t used = 0;
+  ~JointsUsed() { joints.resize(used); }
+};
+
 }  // namespace
 
 Status parse_percept(std::string_view frame, Percept& out, const PerceptOptions& options) {
@@ -228,12 +239,13 @@ Status parse_percept(std::string_view frame, Percept& out, const PerceptOptions&
   thread_local Document doc;
   const Status syntax = parse_sexp(frame, doc, options.limits);
   const Reader read{options.numbers};
+  JointsUsed joints{out.joints};
   for (NodeRef predicate : doc.roots()) {
     if (!predicate.is_list()) continue;
     const std::string_view name = predicate.head();
     bool ok = true;
     if (name == "HJ") {
-      ok = read.joint(predicate, out);
+      ok = read.joint(predicate, out, joints.used);
     } else if (name == "time") {
       ok = read.time(predicate, out);
     } else if (name == "GS") {

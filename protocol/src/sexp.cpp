@@ -28,194 +28,169 @@ constexpr std::array<ByteClass, 256> make_classes() {
 }
 constexpr std::array<ByteClass, 256> kClass = make_classes();
 
+// Bytes that continue an atom without special handling (not the backslash).
+constexpr std::array<bool, 256> make_plain_atom_bytes() {
+  std::array<bool, 256> plain{};
+  for (std::size_t b = 0; b < 256; ++b) plain[b] = kClass[b] == ByteClass::atom || kClass[b] == ByteClass::semicolon;
+  return plain;
+}
+constexpr std::array<bool, 256> kPlainAtomByte = make_plain_atom_bytes();
+
 ByteClass class_of(char c) { return kClass[static_cast<unsigned char>(c)]; }
 
 bool is_escapable(char c) { return c == '"' || c == '(' || c == ')' || c == '\'' || c == '\\'; }
 
 }  // namespace
 
-std::size_t Document::NodeRef::offset() const {
-  const Node& n = node();
-  return static_cast<std::size_t>(n.text.data() - doc_->frame_.data()) - (n.quoted ? 1 : 0);
-}
+// One pass over the frame into the Document's reused node storage. All parser state is in
+// locals so the compiler keeps it in registers (node writes cannot alias it).
+Status parse_sexp(std::string_view frame, Document& doc, const SexpLimits& limits) {
+  doc.frame_ = frame;
+  doc.open_.clear();
+  doc.first_root_ = kNoNode;
+  doc.root_count_ = 0;
+  doc.error_.reset();
 
-Document::ListView Document::NodeRef::children() const {
-  return {doc_, node().kind == NodeKind::list ? node().first_child : kNoNode};
-}
+  const char* const begin = frame.data();
+  const char* const end = begin + frame.size();
+  const std::size_t max_depth = limits.max_depth;
+  Node* nodes = doc.nodes_.data();
+  std::uint32_t capacity = static_cast<std::uint32_t>(doc.nodes_.size());
+  std::uint32_t count = 0;
+  std::uint32_t depth = 0;
+  std::uint32_t list = kNoNode;        // innermost open list
+  std::uint32_t last_child = kNoNode;  // its last child so far
+  std::uint32_t last_root = kNoNode;
+  std::uint32_t root_start = 0;        // first node of the current top-level list
+  std::size_t root_count = 0;
 
-std::string_view Document::NodeRef::head() const {
-  const Node& n = node();
-  if (n.kind != NodeKind::list || n.first_child == kNoNode) return {};
-  const Node& first = doc_->nodes_[n.first_child];
-  return first.kind == NodeKind::atom ? first.text : std::string_view{};
-}
-
-Document::NodeRef Document::NodeRef::child(std::uint32_t i) const {
-  if (node().kind != NodeKind::list || i >= node().child_count) return {};
-  std::uint32_t at = node().first_child;
-  while (i-- > 0) at = doc_->nodes_[at].next_sibling;
-  return {doc_, at};
-}
-
-// One pass over the frame; nodes go into the Document's reused storage.
-class SexpParser {
- public:
-  SexpParser(std::string_view frame, Document& doc, const SexpLimits& limits)
-      : doc_(doc), begin_(frame.data()), end_(frame.data() + frame.size()), max_depth_(limits.max_depth) {
-    doc_.frame_ = frame;
-    doc_.node_count_ = 0;
-    doc_.open_.clear();
-    doc_.first_root_ = kNoNode;
-    doc_.root_count_ = 0;
-    doc_.error_.reset();
-  }
-
-  Status run() {
-    const char* p = begin_;
-    while (p < end_) {
-      switch (class_of(*p)) {
-        case ByteClass::space:
-          ++p;
-          break;
-        case ByteClass::open:
-          if (doc_.open_.size() >= max_depth_) return fail(p, "nesting too deep");
-          open_list(p++);
-          break;
-        case ByteClass::close:
-          if (doc_.open_.empty()) return fail(p, "unbalanced ')'");
-          close_list(p++);
-          break;
-        case ByteClass::semicolon:
-          while (p < end_ && *p != '\n' && *p != '\0') ++p;
-          break;
-        case ByteClass::dquote:
-          if (const Status s = quoted(p); !s) return s;
-          break;
-        case ByteClass::atom:
-        case ByteClass::backslash:
-          p = atom(p);
-          break;
-        case ByteClass::nul:
-          return fail(p, "NUL byte");
-        case ByteClass::squote:
-          return fail(p, "quote prefix not supported");
-        case ByteClass::control:
-          return fail(p, "control byte");
-      }
+  const auto link_root = [&](std::uint32_t index) __attribute__((always_inline)) {
+    if (last_root == kNoNode) doc.first_root_ = index; else nodes[last_root].next_sibling = index;
+    last_root = index;
+    ++root_count;
+  };
+  // A new node, linked into the innermost open list or, for a top-level atom, the root chain.
+  // Top-level lists are linked when complete.
+  const auto add = [&](const char* text, std::size_t size, NodeKind kind) __attribute__((always_inline)) -> Node& {
+    if (count == capacity) {
+      doc.nodes_.resize(std::max<std::size_t>(64, 2 * doc.nodes_.size()));
+      nodes = doc.nodes_.data();
+      capacity = static_cast<std::uint32_t>(doc.nodes_.size());
     }
-    if (!doc_.open_.empty()) return fail(doc_.nodes_[root_start_].text.data(), "unclosed '('");
-    return {};
-  }
-
- private:
-  Status fail(const char* at, std::string_view reason) {
-    const Error error{static_cast<std::size_t>(at - begin_), reason};
-    if (!doc_.open_.empty()) doc_.node_count_ = root_start_;  // drop the incomplete top-level list
-    doc_.error_ = error;
-    return error;
-  }
-
-  std::uint32_t push(const Node& node) {
-    if (doc_.node_count_ == doc_.nodes_.size()) doc_.nodes_.resize(std::max<std::size_t>(64, 2 * doc_.nodes_.size()));
-    doc_.nodes_[doc_.node_count_] = node;
-    return doc_.node_count_++;
-  }
-
-  void link_root(std::uint32_t index) {
-    if (last_root_ == kNoNode) doc_.first_root_ = index; else doc_.nodes_[last_root_].next_sibling = index;
-    last_root_ = index;
-    ++doc_.root_count_;
-  }
-
-  // Links a new node into the open list, or into the root chain for a top-level atom.
-  void add(const Node& node) {
-    const std::uint32_t index = push(node);
-    if (doc_.open_.empty()) return link_root(index);
-    Document::OpenList& parent = doc_.open_.back();
-    Node& list = doc_.nodes_[parent.list];
-    if (parent.last_child == kNoNode) list.first_child = index; else doc_.nodes_[parent.last_child].next_sibling = index;
-    parent.last_child = index;
-    ++list.child_count;
-  }
-
-  void open_list(const char* p) {
-    Node list;
-    list.kind = NodeKind::list;
-    list.text = std::string_view(p, 1);
-    std::uint32_t index;
-    if (doc_.open_.empty()) {
-      // Top-level lists join the root chain only when complete.
-      index = push(list);
-      root_start_ = index;
-    } else {
-      index = doc_.node_count_;
-      add(list);
+    const std::uint32_t index = count++;
+    Node& node = nodes[index];
+    node = Node{std::string_view(text, size), kNoNode, kNoNode, 0, kind, false, false};
+    if (depth != 0) {
+      if (last_child == kNoNode) nodes[list].first_child = index; else nodes[last_child].next_sibling = index;
+      last_child = index;
+      ++nodes[list].child_count;
+    } else if (kind == NodeKind::atom) {
+      link_root(index);
     }
-    doc_.open_.push_back({index, kNoNode});
-  }
-
-  void close_list(const char* p) {
-    const std::uint32_t index = doc_.open_.back().list;
-    Node& list = doc_.nodes_[index];
-    list.text = std::string_view(list.text.data(), static_cast<std::size_t>(p + 1 - list.text.data()));
-    doc_.open_.pop_back();
-    if (doc_.open_.empty()) link_root(index);
-  }
-
-  Status quoted(const char*& p) {
-    const char* open_quote = p++;
-    bool escaped = false;
-    const char* start = p;
-    while (p < end_ && *p != '"') {
-      if (*p == '\0') return fail(p, "NUL byte");
-      if (*p == '\\' && p + 1 < end_ && is_escapable(p[1])) {
-        escaped = true;
-        ++p;
-      }
-      ++p;
+    return node;
+  };
+  const auto finish = [&](const char* at, std::string_view reason) -> Status {
+    doc.root_count_ = root_count;
+    if (at == nullptr) {
+      doc.node_count_ = count;
+      return {};
     }
-    if (p >= end_) return fail(open_quote, "unterminated quoted string");
-    Node atom;
-    atom.text = std::string_view(start, static_cast<std::size_t>(p - start));
-    atom.quoted = true;
-    atom.escaped = escaped;
-    add(atom);
-    ++p;
-    return {};
-  }
+    doc.node_count_ = depth != 0 ? root_start : count;  // drop the incomplete top-level list
+    doc.error_ = Error{static_cast<std::size_t>(at - begin), reason};
+    return *doc.error_;
+  };
 
-  const char* atom(const char* p) {
-    const char* start = p;
-    bool escaped = false;
-    while (p < end_) {
-      const ByteClass k = class_of(*p);
-      if (k == ByteClass::atom || k == ByteClass::semicolon) {
-        ++p;
-      } else if (k == ByteClass::backslash) {
-        const bool escape = p + 1 < end_ && is_escapable(p[1]);
+  const char* p = begin;
+  while (p < end) {
+    if (kPlainAtomByte[static_cast<unsigned char>(*p)] && *p != ';') {
+      // Most tokens are plain atoms: scan them with one table test per byte. (A `;` inside an
+      // atom is part of it; at a token start it opens a comment.)
+      const char* start = p;
+      do ++p; while (p < end && kPlainAtomByte[static_cast<unsigned char>(*p)]);
+      bool escaped = false;
+      while (p < end && *p == '\\') {
+        const bool escape = p + 1 < end && is_escapable(p[1]);
         escaped |= escape;
         p += escape ? 2 : 1;
-      } else {
+        while (p < end && kPlainAtomByte[static_cast<unsigned char>(*p)]) ++p;
+      }
+      add(start, static_cast<std::size_t>(p - start), NodeKind::atom).escaped = escaped;
+      continue;
+    }
+    switch (class_of(*p)) {
+      case ByteClass::space:
+        ++p;
+        break;
+      case ByteClass::open:
+        if (depth >= max_depth) return finish(p, "nesting too deep");
+        if (depth == 0) root_start = count;
+        add(p, 1, NodeKind::list);
+        if (depth > 0) doc.open_.push_back({list, last_child});
+        list = count - 1;
+        last_child = kNoNode;
+        ++depth;
+        ++p;
+        break;
+      case ByteClass::close: {
+        if (depth == 0) return finish(p, "unbalanced ')'");
+        Node& closed = nodes[list];
+        closed.text = std::string_view(closed.text.data(), static_cast<std::size_t>(p + 1 - closed.text.data()));
+        if (--depth == 0) {
+          link_root(list);
+        } else {
+          list = doc.open_.back().list;
+          last_child = doc.open_.back().last_child;
+          doc.open_.pop_back();
+        }
+        ++p;
         break;
       }
+      case ByteClass::semicolon:
+        while (p < end && *p != '\n' && *p != '\0') ++p;
+        break;
+      case ByteClass::dquote: {
+        const char* open_quote = p++;
+        bool escaped = false;
+        const char* start = p;
+        while (p < end && *p != '"') {
+          if (*p == '\0') return finish(p, "NUL byte");
+          if (*p == '\\' && p + 1 < end && is_escapable(p[1])) {
+            escaped = true;
+            ++p;
+          }
+          ++p;
+        }
+        if (p >= end) return finish(open_quote, "unterminated quoted string");
+        Node& atom = add(start, static_cast<std::size_t>(p - start), NodeKind::atom);
+        atom.quoted = true;
+        atom.escaped = escaped;
+        ++p;
+        break;
+      }
+      case ByteClass::backslash: {  // an atom that starts with a backslash
+        const char* start = p;
+        bool escaped = false;
+        while (p < end && *p == '\\') {
+          const bool escape = p + 1 < end && is_escapable(p[1]);
+          escaped |= escape;
+          p += escape ? 2 : 1;
+          while (p < end && kPlainAtomByte[static_cast<unsigned char>(*p)]) ++p;
+        }
+        add(start, static_cast<std::size_t>(p - start), NodeKind::atom).escaped = escaped;
+        break;
+      }
+      case ByteClass::atom:  // handled above
+        break;
+      case ByteClass::nul:
+        return finish(p, "NUL byte");
+      case ByteClass::squote:
+        return finish(p, "quote prefix not supported");
+      case ByteClass::control:
+        return finish(p, "control byte");
     }
-    Node node;
-    node.text = std::string_view(start, static_cast<std::size_t>(p - start));
-    node.escaped = escaped;
-    add(node);
-    return p;
   }
-
-  Document& doc_;
-  const char* const begin_;
-  const char* const end_;
-  const std::size_t max_depth_;
-  std::uint32_t last_root_ = kNoNode;
-  std::uint32_t root_start_ = 0;  // node index where the current top-level list began
-};
-
-Status parse_sexp(std::string_view frame, Document& out, const SexpLimits& limits) {
-  return SexpParser(frame, out, limits).run();
+  if (depth != 0) return finish(nodes[root_start].text.data(), "unclosed '('");
+  return finish(nullptr, {});
 }
 
 Document parse_sexp(std::string_view frame, const SexpLimits& limits) {

@@ -2,13 +2,12 @@
 
 namespace gaitforge::protocol::detail {
 
-bool read_double(NodeRef node, NumberMode mode, double& out) {
-  if (!node.valid() || !node.is_atom()) return false;
+bool read_double_slow(std::string_view atom, NumberMode mode, double& out) {
   if (mode == NumberMode::lenient) {
-    out = to_double_lenient(node.text());
+    out = to_double_lenient(atom);
     return true;
   }
-  const auto value = to_double_strict(node.text());
+  const auto value = to_double_strict(atom);
   if (!value) return false;
   out = *value;
   return true;
@@ -24,17 +23,6 @@ bool read_int(NodeRef node, NumberMode mode, int& out) {
   if (!value) return false;
   out = *value;
   return true;
-}
-
-NodeRef find_list(NodeRef list, std::string_view name) {
-  for (NodeRef child : list.children()) {
-    if (child.is_list() && child.head() == name) return child;
-  }
-  return {};
-}
-
-bool read_value(NodeRef named_list, NumberMode mode, double& out) {
-  return named_list.valid() && named_list.size() >= 2 && read_double(named_list.child(1), mode, out);
 }
 
 bool read_int_value(NodeRef named_list, NumberMode mode, int& out) {

@@ -1,22 +1,37 @@
-// Internal: helpers the typed parsers share to read fields out of a Document.
+// Internal: helpers the typed parsers share to read fields out of a Document. The hot ones are
+// inline: typed extraction of a percept is mostly these calls.
 #pragma once
 
 #include <array>
 #include <string>
 #include <string_view>
 
+#include "decimal_fast_path.hpp"
 #include "gaitforge/protocol/sexp.hpp"
 
 namespace gaitforge::protocol::detail {
 
 using NodeRef = Document::NodeRef;
 
+// The slow path of read_double: anything but a plain decimal.
+bool read_double_slow(std::string_view atom, NumberMode mode, double& out);
+
 // The atom's number per `mode`. False if `node` is not an atom, or not numeric in strict mode.
-bool read_double(NodeRef node, NumberMode mode, double& out);
+inline bool read_double(NodeRef node, NumberMode mode, double& out) {
+  if (!node.valid() || !node.is_atom()) return false;
+  if (parse_simple_decimal(node.text(), out)) return true;
+  return read_double_slow(node.text(), mode, out);
+}
+
 bool read_int(NodeRef node, NumberMode mode, int& out);
 
 // The first child list of `list` whose head atom is `name`, or an invalid NodeRef.
-NodeRef find_list(NodeRef list, std::string_view name);
+inline NodeRef find_list(NodeRef list, std::string_view name) {
+  for (NodeRef child : list.children()) {
+    if (child.is_list() && child.head() == name) return child;
+  }
+  return {};
+}
 
 // (name v1 ... vN): reads the N values after the head. False if any is missing or bad.
 template <std::size_t N>
@@ -30,7 +45,9 @@ bool read_values(NodeRef named_list, NumberMode mode, std::array<double, N>& out
 }
 
 // (name v): the single value after the head.
-bool read_value(NodeRef named_list, NumberMode mode, double& out);
+inline bool read_value(NodeRef named_list, NumberMode mode, double& out) {
+  return named_list.valid() && named_list.size() >= 2 && read_double(named_list.child(1), mode, out);
+}
 bool read_int_value(NodeRef named_list, NumberMode mode, int& out);
 // (name atom): the atom after the head, escapes resolved.
 bool read_atom_value(NodeRef named_list, std::string& out);

@@ -68,15 +68,27 @@ class Document {
     std::string_view text() const { return node().text; }
     // Byte offset of this node in the frame (of the `(` for lists, of the first byte or the
     // opening quote for atoms).
-    std::size_t offset() const;
+    std::size_t offset() const {
+      return static_cast<std::size_t>(node().text.data() - doc_->frame_.data()) - (node().quoted ? 1 : 0);
+    }
     // List: number of children. Atom: 0.
     std::uint32_t size() const { return node().child_count; }
     // The list's children; empty for atoms.
     ListView children() const;
     // The first child if it is an atom (a predicate's name), else "".
-    std::string_view head() const;
+    std::string_view head() const {
+      const Node& n = node();
+      if (n.first_child == kNoNode) return {};
+      const Node& first = doc_->nodes_[n.first_child];
+      return first.kind == NodeKind::atom ? first.text : std::string_view{};
+    }
     // The i-th child (O(i)), or an invalid NodeRef.
-    NodeRef child(std::uint32_t i) const;
+    NodeRef child(std::uint32_t i) const {
+      if (i >= node().child_count) return {};
+      std::uint32_t at = node().first_child;
+      while (i-- > 0) at = doc_->nodes_[at].next_sibling;
+      return {doc_, at};
+    }
     NodeRef next() const { return {doc_, node().next_sibling}; }
 
    private:
@@ -131,7 +143,7 @@ class Document {
   const std::optional<Error>& error() const { return error_; }
 
  private:
-  friend class SexpParser;
+  friend Status parse_sexp(std::string_view frame, Document& doc, const SexpLimits& limits);
   std::string_view frame_;
   std::vector<Node> nodes_;  // grows to the high-water mark; node_count_ are in use
   std::uint32_t node_count_ = 0;
@@ -144,6 +156,8 @@ class Document {
   };
   std::vector<OpenList> open_;  // parser scratch, kept to avoid reallocation
 };
+
+inline Document::ListView Document::NodeRef::children() const { return {doc_, node().first_child}; }
 
 // Parses `frame` into `out`, reusing its storage (no allocation once warmed up). Returns the same
 // error as out.error(); out holds the complete expressions before it either way.
