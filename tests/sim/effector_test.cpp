@@ -112,6 +112,20 @@ TEST(SimEffector, NonZeroCommandWakesASleepingRobot) {
   EXPECT_FALSE(robot_truth(world, id).asleep);
 }
 
+TEST(SimEffector, PlacingASleepingRobotLeavesItAsleepWhereItIsPut) {
+  // As on the real server: beam sets positions and velocities only.
+  World world;
+  const RobotId id = *add_robot(world, 0, {{0, 0, 0.386}, 0});
+  for (int k = 0; k < 100; ++k) step(world);
+  ASSERT_TRUE(robot_truth(world, id).asleep);
+  place_robot(world, id, {{1, 0, 0.5}, 0});
+  for (int k = 0; k < 10; ++k) step(world);
+  EXPECT_NEAR(robot_truth(world, id).torso.position_m.z(), 0.5, 1e-12);
+  set_joint_velocity(world, id, J::neck_yaw, 0.1);  // wakes the robot: it drops
+  for (int k = 0; k < 10; ++k) step(world);
+  EXPECT_LT(robot_truth(world, id).torso.position_m.z(), 0.45);
+}
+
 TEST(SimEffector, NonFinitePlacementsAreRefused) {
   World world;
   const double nan = std::nan("");
