@@ -84,6 +84,11 @@ int main(int argc, char** argv) {
   if (!run_config) return fail(run_config.error().message);
   if (Status s = apply_overrides(*run_config, options.overrides); !s) return fail(s.error().message);
 
+  // Evaluations run inside their own folders: a relative program path means from here.
+  std::string& program = run_config->evaluation.command.front();
+  if (program.find('/') != std::string::npos && program.front() != '{' && std::filesystem::path(program).is_relative()) {
+    program = std::filesystem::absolute(program).string();
+  }
   const RunConfig& cfg = *run_config;
   const GenerationPlan plan = plan_generation(cfg.ga.population, cfg.ga.elite_count, cfg.ga.crossover_fraction);
   if (plan.elites < cfg.ga.elite_count) {

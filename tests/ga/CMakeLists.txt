@@ -18,7 +18,21 @@ gaitforge_add_test(ga_tests
 
 # The programs through the file loop: gaitforge-evolve, gaitforge-trial, the plot script.
 gaitforge_add_test(ga_program_tests
-  SOURCES file_loop_test.cpp faults_test.cpp resume_test.cpp trial_test.cpp plot_test.cpp
+  SOURCES file_loop_test.cpp faults_test.cpp resume_test.cpp trial_test.cpp plot_test.cpp real_run_test.cpp
   LIBS gaitforge_ga ga_test_support
   TIMEOUT 120)
 add_dependencies(ga_program_tests ga_sphere_evaluator gaitforge-evolve gaitforge-trial)
+# The short real run needs the in-repo server and agent; it skips only where they are not built.
+foreach(program gaitforge-server gaitforge-agent)
+  if(TARGET ${program})
+    add_dependencies(ga_program_tests ${program})
+  endif()
+endforeach()
+
+if(GAITFORGE_BENCHMARKS)
+  add_executable(ga_bench ga_bench.cpp)
+  target_link_libraries(ga_bench PRIVATE gaitforge_ga ga_test_support benchmark::benchmark)
+  target_compile_definitions(ga_bench PRIVATE
+    GAITFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GAITFORGE_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  add_dependencies(ga_bench gaitforge-trial)
+endif()

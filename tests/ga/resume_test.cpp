@@ -18,7 +18,7 @@ SphereRun slow_enough_to_interrupt() {
   SphereRun setup;
   setup.population = 10;
   setup.generations = 5;
-  setup.sleep_ms = 30;
+  setup.sleep_ms = 50;
   return setup;
 }
 
