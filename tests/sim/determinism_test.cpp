@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <thread>
 #include <vector>
 
 #include "gaitforge/sim/sim.hpp"
@@ -61,6 +62,17 @@ TEST(SimDeterminism, TwoRunsGiveIdenticalBytes) {
   ASSERT_EQ(first.size(), second.size());
   EXPECT_EQ(std::memcmp(first.data(), second.data(), first.size()), 0);
   EXPECT_NE(run(43), first);  // the seed reaches the calibration offsets and the noise
+}
+
+TEST(SimDeterminism, WorldsOnTwoThreadsAtOnceGiveTheSameBytes) {
+  const auto alone = run(42);
+  std::vector<unsigned char> a, b;
+  std::thread first([&] { a = run(42); });
+  std::thread second([&] { b = run(42); });
+  first.join();
+  second.join();
+  EXPECT_EQ(a, alone);
+  EXPECT_EQ(b, alone);
 }
 
 TEST(SimDeterminism, WorldsAreIndependentValues) {
