@@ -108,8 +108,14 @@ void Trial::read_percept() {
     smoothed_acc_ += kAccSmoothing * (acc - smoothed_acc_);
   }
   if (percept_.vision) {
-    for (const protocol::SeenObject& object : percept_.vision->objects) {
-      if (object.name == "B") ball_seen_m_ = object.pol.distance_m * std::cos(object.pol.vertical_deg * kRadPerDeg);
+    const protocol::Vision& vision = *percept_.vision;
+    if (vision.mypos_m && vision.ballpos_m) {
+      // The optional true-position senses (mypos is the camera, above the torso centre).
+      ball_seen_m_ = std::hypot((*vision.ballpos_m)[0] - (*vision.mypos_m)[0], (*vision.ballpos_m)[1] - (*vision.mypos_m)[1]);
+    } else {
+      for (const protocol::SeenObject& object : vision.objects) {
+        if (object.name == "B") ball_seen_m_ = object.pol.distance_m * std::cos(object.pol.vertical_deg * kRadPerDeg);
+      }
     }
   }
 }

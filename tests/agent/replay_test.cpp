@@ -34,6 +34,7 @@ struct Replayed {
   int percepts = 0;
   std::vector<std::string> received;
   std::vector<std::vector<std::string>> trace;
+  TrialOutcome outcome;
 };
 
 Replayed replay(const std::vector<std::string>& frames, AgentConfig config = {}) {
@@ -48,6 +49,7 @@ Replayed replay(const std::vector<std::string>& frames, AgentConfig config = {})
   out.result = run_trial(trial, {"127.0.0.1", server.port(), std::nullopt}, {2.0, 5.0});
   EXPECT_TRUE(trace->close().ok());
   out.percepts = trial.percepts();
+  out.outcome = trial.outcome();
   out.received = server.received();
   out.trace = read_csv(trace_path);
   std::filesystem::remove(trace_path);
@@ -140,6 +142,12 @@ TEST(AgentReplay, WithoutATrainerItWaitsForPlayOnThenRunsTheGaitForTheTrialLengt
   EXPECT_EQ(last - first_gait, 50);  // 1 s of gait, then done
   // The scene, then one reply per percept but the last: done, it disconnects.
   EXPECT_EQ(run.received.size(), static_cast<std::size_t>(last));
+  // No monitor: the ball's distance from vision (it lies at the centre spot, the robot was
+  // beamed to (-3, 0)), nothing to measure the walk with, no fall seen by the accelerometer.
+  EXPECT_NEAR(run.outcome.d_ball_m, 3.0, 0.15);
+  EXPECT_TRUE(std::isnan(run.outcome.distance_m));
+  EXPECT_FALSE(run.outcome.fell);
+  EXPECT_LT(run.outcome.theta_rad_s, 0.01);  // the recorded robot stood still
 }
 
 TEST(AgentReplay, RefusedInitIsAnErrorNotAHang) {
@@ -169,6 +177,40 @@ TEST(AgentReplay, UnreachableServerIsAnError) {
   ASSERT_FALSE(result.ok());
   EXPECT_NE(result.error().message.find(fmt::format("cannot connect to the agent port at 127.0.0.1:{}", port)), std::string::npos)
       << result.error().message;
+}
+
+}  // namespace
+}  // namespace gaitforge::agent
+
+namespace gaitforge::agent {
+namespace {
+
+TEST(AgentTrial, PlacesItselfWithTheTrainerOnceTheMonitorShowsItsBody) {
+  const std::vector<std::string> percepts = testing::read_fixture_lines("monitor.agent.txt");
+  const std::vector<std::string> monitor = testing::read_fixture_lines("monitor.txt");
+  AgentConfig config;
+  config.use_trainer = true;
+  config.gait.trial.start_x_m = -13.0;
+  config.gait.trial.start_yaw_deg = 0.0;  // facing +x: the trainer's yaw -90
+  Trial trial(config);
+  std::vector<std::string> trainer;
+  std::size_t k = 0;
+  // Percepts until init took effect; the monitor has not shown the robot yet.
+  for (; k < percepts.size() && !trial.unum(); ++k) ASSERT_TRUE(trial.on_percept(percepts[k]).ok());
+  ASSERT_EQ(trial.unum(), 1);
+  ASSERT_TRUE(trial.on_percept(percepts[k++]).ok());
+  EXPECT_EQ(trial.phase(), Phase::awaiting_body);
+  for (const std::string& frame : {monitor[0], monitor[1], monitor[2]}) ASSERT_TRUE(trial.on_monitor_frame(frame).ok());
+  Result<CycleOutput> out = trial.on_percept(percepts[k++]);
+  ASSERT_TRUE(out.ok());
+  ASSERT_EQ(out->trainer_frames.size(), 1u);
+  EXPECT_EQ(out->trainer_frames[0], "(agent (team Left)(unum 1)(move -13 0 0.4 -90))");
+  EXPECT_EQ(trial.phase(), Phase::placing);
+  // The recorded server never moves the robot to (-13, 0): the agent gives up with a reason.
+  Result<CycleOutput> last = out;
+  for (int i = 0; i <= kPlaceTimeoutCycles + 1 && last.ok(); ++i) last = trial.on_percept(percepts[k++]);
+  ASSERT_FALSE(last.ok());
+  EXPECT_NE(last.error().message.find("did not carry out the trainer move to (-13, 0)"), std::string::npos) << last.error().message;
 }
 
 }  // namespace

@@ -68,7 +68,8 @@ class Trial {
   Phase phase() const { return phase_; }
   bool done() const { return phase_ == Phase::done; }
   // The result so far; final once done(). Needs ground truth (a trainer connection) for the
-  // distances; without one d_ball_m comes from the last vision of the ball.
+  // distances; without one d_ball_m comes from the last vision of the ball (mypos/ballpos when
+  // the server sends them) and distance_m is NaN.
   TrialOutcome outcome() const;
 
   int percepts() const { return percepts_; }
@@ -106,7 +107,9 @@ class Trial {
   bool has_target_ = false;
   Eigen::Vector3d gyro_deg_s_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d smoothed_acc_ = Eigen::Vector3d(0, 0, 9.81);
-  std::optional<double> ball_seen_m_;  // horizontal distance from the last vision of the ball
+  // Horizontal distance to the ball from the last vision: mypos/ballpos when the server sends
+  // them, else the ball's polar reading.
+  std::optional<double> ball_seen_m_;
 
   GroundTruth truth_;
   std::optional<MotionPlan> plan_;
