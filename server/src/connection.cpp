@@ -44,8 +44,9 @@ void Connection::read_available() {
       if (decoder_.buffered_bytes() > 0) {
         close(fmt::format("vanished in the middle of a frame ({} bytes of it received)", decoder_.buffered_bytes()));
       } else {
-        close(error == boost::asio::error::eof ? "disconnected" : "connection lost: " + error.message(),
-              error == boost::asio::error::eof);
+        // A peer that closes with our data unread resets the connection: still an ordinary exit.
+        const bool orderly = error == boost::asio::error::eof || error == boost::asio::error::connection_reset;
+        close(orderly ? "disconnected" : "connection lost: " + error.message(), orderly);
       }
       return;
     }

@@ -22,3 +22,12 @@ gaitforge_add_test(server_match_tests
   LIBS gaitforge_server
   SANITIZE TIMEOUT 60)
 target_include_directories(server_match_tests PRIVATE ${CMAKE_SOURCE_DIR}/server/src)
+
+if(GAITFORGE_BENCHMARKS)
+  add_executable(server_bench server_bench.cpp)
+  target_link_libraries(server_bench PRIVATE gaitforge_server_testing benchmark::benchmark)
+  target_include_directories(server_bench PRIVATE ${CMAKE_SOURCE_DIR}/server/src)
+  target_compile_definitions(server_bench PRIVATE GAITFORGE_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  set_target_properties(server_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  add_dependencies(server_bench gaitforge-server)
+endif()

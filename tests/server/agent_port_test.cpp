@@ -23,7 +23,7 @@ std::string receive_percept(TcpClient& client) {
 }
 
 // The UT Austin Villa base agent's order (PROTOCOL.md §3.1).
-TEST(AgentPort, UtAustinVillaHandshakeGetsItsNumberOnceInTheThirdPercept) {
+TEST(ServerAgentPort, UtAustinVillaHandshakeGetsItsNumberOnceInTheThirdPercept) {
   RunningServer server(test_settings());
   TcpClient agent(server.agent_port());
   agent.send_frame("(scene rsg/agent/nao/nao_hetero.rsg 0)(syn)");
@@ -51,7 +51,7 @@ TEST(AgentPort, UtAustinVillaHandshakeGetsItsNumberOnceInTheThirdPercept) {
   }
 }
 
-TEST(AgentPort, NaiveInitInTheSceneFrameIsDroppedAndALaterInitWorks) {
+TEST(ServerAgentPort, NaiveInitInTheSceneFrameIsDroppedAndALaterInitWorks) {
   RunningServer server(test_settings());
   TcpClient agent(server.agent_port());
   agent.send_frame("(scene rsg/agent/nao/nao.rsg)(init (unum 1)(teamname naive))(syn)");
@@ -67,7 +67,7 @@ TEST(AgentPort, NaiveInitInTheSceneFrameIsDroppedAndALaterInitWorks) {
   EXPECT_TRUE(numbered);
 }
 
-TEST(AgentPort, PerceptsEveryCycleSmallNeverRepeatedVisionEveryThird) {
+TEST(ServerAgentPort, PerceptsEveryCycleSmallNeverRepeatedVisionEveryThird) {
   RunningServer server(test_settings());
   TcpClient agent(server.agent_port());
   agent.send_frame("(scene rsg/agent/nao/nao.rsg)");
@@ -91,7 +91,7 @@ TEST(AgentPort, PerceptsEveryCycleSmallNeverRepeatedVisionEveryThird) {
   }
 }
 
-TEST(AgentPort, AVelocitySentInReplyToPerceptKShowsInPerceptKPlusTwo) {
+TEST(ServerAgentPort, AVelocitySentInReplyToPerceptKShowsInPerceptKPlusTwo) {
   RunningServer server(test_settings());
   TcpClient agent(server.agent_port());
   agent.send_frame("(scene rsg/agent/nao/nao.rsg)");
@@ -106,7 +106,7 @@ TEST(AgentPort, AVelocitySentInReplyToPerceptKShowsInPerceptKPlusTwo) {
   EXPECT_NEAR(neck[7] - neck[6], 1.146, 0.05);  // 1 rad/s for 0.02 s
 }
 
-TEST(AgentPort, SyncModeRunsExactlyOneCycleForEachSyn) {
+TEST(ServerAgentPort, SyncModeRunsExactlyOneCycleForEachSyn) {
   RunningServer server(test_settings());
   TcpClient agent(server.agent_port());
   agent.send_frame("(scene rsg/agent/nao/nao.rsg)");
@@ -124,14 +124,14 @@ TEST(AgentPort, SyncModeRunsExactlyOneCycleForEachSyn) {
   EXPECT_EQ(server.stats().cycles.load(), kSyns + 2);
 }
 
-TEST(AgentPort, NoCycleRunsBeforeTheFirstScene) {
+TEST(ServerAgentPort, NoCycleRunsBeforeTheFirstScene) {
   RunningServer server(test_settings());
   TcpClient agent(server.agent_port());
   EXPECT_FALSE(agent.receive(300ms).has_value());
   EXPECT_EQ(server.stats().cycles.load(), 0);
 }
 
-TEST(AgentPort, ASilentAgentIsDroppedAndTheOthersGoOn) {
+TEST(ServerAgentPort, ASilentAgentIsDroppedAndTheOthersGoOn) {
   Settings settings = test_settings();
   settings.timing.sync_timeout_s = 0.3;
   RunningServer server(settings);
@@ -151,7 +151,7 @@ TEST(AgentPort, ASilentAgentIsDroppedAndTheOthersGoOn) {
   EXPECT_EQ(server.stats().agent_connections.load(), 1);
 }
 
-TEST(AgentPort, TwoTeamsSeveralAgentsSayAndHear) {
+TEST(ServerAgentPort, TwoTeamsSeveralAgentsSayAndHear) {
   RunningServer server(test_settings());
   std::vector<TcpClient> agents;
   const std::vector<std::string> inits = {"(init (unum 1)(teamname A))", "(init (unum 2)(teamname A))",

@@ -6,7 +6,7 @@
 namespace gaitforge::server {
 namespace {
 
-TEST(ConfigFile, SetsEverySection) {
+TEST(ServerConfigFile, SetsEverySection) {
   Settings settings;
   const auto error = apply_config_text(R"(
 [noise]
@@ -35,7 +35,7 @@ max_frame_bytes = 4096
   EXPECT_EQ(settings.network.max_frame_bytes, 4096u);
 }
 
-TEST(ConfigFile, ErrorsNameFileLineAndKey) {
+TEST(ServerConfigFile, ErrorsNameFileLineAndKey) {
   Settings settings;
   auto error = apply_config_text("[rules]\n\nreferee = 3\n", "s.toml", settings);
   ASSERT_TRUE(error.has_value());
@@ -49,7 +49,7 @@ TEST(ConfigFile, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error->rfind("s.toml:2:", 0), 0u) << *error;
 }
 
-TEST(ConfigFile, TheShippedDefaultFileIsValidAndHoldsTheDefaults) {
+TEST(ServerConfigFile, TheShippedDefaultFileIsValidAndHoldsTheDefaults) {
   Settings settings;
   const auto error = apply_config_file(GAITFORGE_SOURCE_DIR "/configs/server/default.toml", settings);
   ASSERT_FALSE(error.has_value()) << *error;
@@ -66,7 +66,7 @@ Settings parse(std::vector<const char*> args) {
   return std::holds_alternative<Settings>(parsed) ? std::get<Settings>(parsed) : Settings{};
 }
 
-TEST(CommandLine, DefaultsAreTheRealServers) {
+TEST(ServerCommandLine, DefaultsAreTheRealServers) {
   const Settings s = parse({});
   EXPECT_EQ(s.network.agent_port, 3100);
   EXPECT_EQ(s.network.monitor_port, 3200);
@@ -76,7 +76,7 @@ TEST(CommandLine, DefaultsAreTheRealServers) {
   EXPECT_FALSE(s.log.quiet);
 }
 
-TEST(CommandLine, SyncImpliesNoPacingUnlessAskedAndIsQuiet) {
+TEST(ServerCommandLine, SyncImpliesNoPacingUnlessAskedAndIsQuiet) {
   Settings s = parse({"--sync", "--agent-port", "0", "--server-port", "0", "--seed", "7"});
   EXPECT_TRUE(s.timing.sync);
   EXPECT_FALSE(s.timing.realtime);
@@ -93,7 +93,7 @@ TEST(CommandLine, SyncImpliesNoPacingUnlessAskedAndIsQuiet) {
   EXPECT_EQ(s.timing.max_time_s, 12.5);
 }
 
-TEST(CommandLine, BadFlagsAndVersionExitEarly) {
+TEST(ServerCommandLine, BadFlagsAndVersionExitEarly) {
   const char* bad[] = {"gaitforge-server", "--agent-port", "hello"};
   auto parsed = parse_command_line(3, bad);
   ASSERT_TRUE(std::holds_alternative<EarlyExit>(parsed));

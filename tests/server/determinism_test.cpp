@@ -39,7 +39,7 @@ std::vector<std::string> run_trial(std::uint64_t seed) {
   return stream;
 }
 
-TEST(Determinism, TheSameSeedGivesTheSameBytes) {
+TEST(ServerDeterminism, TheSameSeedGivesTheSameBytes) {
   const auto first = run_trial(7);
   const auto second = run_trial(7);
   ASSERT_GE(first.size(), 120u);
@@ -51,7 +51,7 @@ TEST(Determinism, TheSameSeedGivesTheSameBytes) {
   EXPECT_TRUE(play_on);
 }
 
-TEST(Determinism, AnotherSeedGivesOtherNoise) {
+TEST(ServerDeterminism, AnotherSeedGivesOtherNoise) {
   const auto first = run_trial(7);
   const auto other = run_trial(8);
   ASSERT_FALSE(first.empty());

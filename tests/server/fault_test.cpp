@@ -44,7 +44,7 @@ long resident_kib() {
   return -1;
 }
 
-TEST(Faults, GarbageBytesDropOnlyThatClient) {
+TEST(ServerFaults, GarbageBytesDropOnlyThatClient) {
   RunningServer server(fault_settings());
   GoodAgent good(server.agent_port());
   ASSERT_TRUE(good.steps(3));
@@ -57,7 +57,7 @@ TEST(Faults, GarbageBytesDropOnlyThatClient) {
   EXPECT_TRUE(good.steps(20));
 }
 
-TEST(Faults, ATwoGibibyteLengthPrefixIsRefusedAtOnce) {
+TEST(ServerFaults, ATwoGibibyteLengthPrefixIsRefusedAtOnce) {
   RunningServer server(fault_settings());
   GoodAgent good(server.agent_port());
   ASSERT_TRUE(good.steps(3));
@@ -67,7 +67,7 @@ TEST(Faults, ATwoGibibyteLengthPrefixIsRefusedAtOnce) {
   EXPECT_TRUE(good.steps(20));
 }
 
-TEST(Faults, HalfAFrameThenSilenceOrDisconnect) {
+TEST(ServerFaults, HalfAFrameThenSilenceOrDisconnect) {
   RunningServer server(fault_settings());
   GoodAgent good(server.agent_port());
   ASSERT_TRUE(good.steps(3));
@@ -82,7 +82,7 @@ TEST(Faults, HalfAFrameThenSilenceOrDisconnect) {
   EXPECT_EQ(server.stats().agent_connections.load(), 1);
 }
 
-TEST(Faults, MalformedSexpressionsAreToleratedAsUpstream) {
+TEST(ServerFaults, MalformedSexpressionsAreToleratedAsUpstream) {
   RunningServer server(fault_settings());
   GoodAgent good(server.agent_port());
   ASSERT_TRUE(good.step());
@@ -94,7 +94,7 @@ TEST(Faults, MalformedSexpressionsAreToleratedAsUpstream) {
   EXPECT_EQ(server.stats().agent_connections.load(), 1);
 }
 
-TEST(Faults, AThousandConnectsAndDisconnectsLeaveNothingBehind) {
+TEST(ServerFaults, AThousandConnectsAndDisconnectsLeaveNothingBehind) {
   RunningServer server(fault_settings());
   GoodAgent good(server.agent_port());
   ASSERT_TRUE(good.steps(3));
@@ -117,7 +117,7 @@ TEST(Faults, AThousandConnectsAndDisconnectsLeaveNothingBehind) {
 #endif
 }
 
-TEST(Faults, AClientThatNeverReadsIsDroppedAndSlowsNobody) {
+TEST(ServerFaults, AClientThatNeverReadsIsDroppedAndSlowsNobody) {
   Settings settings = fault_settings();
   settings.timing.sync = false;  // fast mode: cycles as fast as the CPU allows
   RunningServer server(settings);

@@ -20,7 +20,7 @@ Game playing_game(RuleSettings rules = {}) {
   return game;
 }
 
-TEST(Game, ClockStandsStillBeforeKickOffAndRunsOtherwise) {
+TEST(ServerGame, ClockStandsStillBeforeKickOffAndRunsOtherwise) {
   Game game(RuleSettings{}, FieldSettings{});
   for (int i = 0; i < 10; ++i) game.update(ball_at(0, 0), kStep);
   EXPECT_EQ(game.game_time_s(), 0.0);
@@ -30,7 +30,7 @@ TEST(Game, ClockStandsStillBeforeKickOffAndRunsOtherwise) {
   EXPECT_NEAR(game.game_time_s(), 0.2, 1e-12);
 }
 
-TEST(Game, BeforeKickOffPushesPlayersOffTheOpponentHalf) {
+TEST(ServerGame, BeforeKickOffPushesPlayersOffTheOpponentHalf) {
   Game game(RuleSettings{}, FieldSettings{});
   FieldView view = ball_at(0, 0);
   view.players = {{TeamSide::left, 1, {3.0, 1.0, 0.4}}, {TeamSide::right, 2, {-1.0, -4.0, 0.4}},
@@ -44,7 +44,7 @@ TEST(Game, BeforeKickOffPushesPlayersOffTheOpponentHalf) {
   EXPECT_DOUBLE_EQ(orders.moves[1].xy_m.x(), 2.5);
 }
 
-TEST(Game, KickOffKeepsDefendersOutOfTheCircleAndATouchStartsPlay) {
+TEST(ServerGame, KickOffKeepsDefendersOutOfTheCircleAndATouchStartsPlay) {
   Game game(RuleSettings{}, FieldSettings{});
   game.kick_off(TeamSide::left, true);
   FieldView view = ball_at(0, 0);
@@ -58,7 +58,7 @@ TEST(Game, KickOffKeepsDefendersOutOfTheCircleAndATouchStartsPlay) {
   EXPECT_EQ(game.play_mode(), PlayMode::play_on);
 }
 
-TEST(Game, KickOffWithoutTouchDropsTheBallAfterFifteenSeconds) {
+TEST(ServerGame, KickOffWithoutTouchDropsTheBallAfterFifteenSeconds) {
   Game game(RuleSettings{}, FieldSettings{});
   game.kick_off(TeamSide::right, true);
   int cycles = 0;
@@ -70,7 +70,7 @@ TEST(Game, KickOffWithoutTouchDropsTheBallAfterFifteenSeconds) {
   EXPECT_NEAR(cycles * kStep, 15.0, 0.03);
 }
 
-TEST(Game, BallIntoTheRightGoalScoresForLeftAndTheRightTeamKicksOffAfterThePause) {
+TEST(ServerGame, BallIntoTheRightGoalScoresForLeftAndTheRightTeamKicksOffAfterThePause) {
   Game game = playing_game();
   game.update(ball_at(14.9, 0.2, 0.1), kStep);
   game.update(ball_at(15.2, 0.3, 0.1), kStep);
@@ -86,7 +86,7 @@ TEST(Game, BallIntoTheRightGoalScoresForLeftAndTheRightTeamKicksOffAfterThePause
   EXPECT_EQ(*orders.ball_m, Eigen::Vector3d(0, 0, 0.042));
 }
 
-TEST(Game, BallOverTheSideLineGivesAKickInToTheOtherTeamOnTheLine) {
+TEST(ServerGame, BallOverTheSideLineGivesAKickInToTheOtherTeamOnTheLine) {
   Game game = playing_game();
   FieldView view = ball_at(4.0, 9.9);
   view.touches = {{TeamSide::right, 4}};
@@ -98,7 +98,7 @@ TEST(Game, BallOverTheSideLineGivesAKickInToTheOtherTeamOnTheLine) {
   EXPECT_DOUBLE_EQ(orders.ball_m->y(), 10.0 - 0.042);
 }
 
-TEST(Game, BallOverAGoalLineWideOfTheGoalIsAGoalKickOrACorner) {
+TEST(ServerGame, BallOverAGoalLineWideOfTheGoalIsAGoalKickOrACorner) {
   {
     Game game = playing_game();
     FieldView view = ball_at(14.9, 5.0);
@@ -120,7 +120,7 @@ TEST(Game, BallOverAGoalLineWideOfTheGoalIsAGoalKickOrACorner) {
   }
 }
 
-TEST(Game, SetPiecePauseClearsOpponentsThenATouchGivesPlayOn) {
+TEST(ServerGame, SetPiecePauseClearsOpponentsThenATouchGivesPlayOn) {
   Game game = playing_game();
   game.update(ball_at(4.0, 9.9), kStep);
   game.update(ball_at(4.0, 10.2), kStep);  // nobody touched: kick-in left
@@ -138,7 +138,7 @@ TEST(Game, SetPiecePauseClearsOpponentsThenATouchGivesPlayOn) {
   EXPECT_EQ(game.play_mode(), PlayMode::play_on);
 }
 
-TEST(Game, HalfTimeAndGameOver) {
+TEST(ServerGame, HalfTimeAndGameOver) {
   RuleSettings rules;
   rules.half_time_s = 1.0;
   Game game = playing_game(rules);
@@ -153,7 +153,7 @@ TEST(Game, HalfTimeAndGameOver) {
   EXPECT_EQ(game.play_mode(), PlayMode::game_over);
 }
 
-TEST(Game, RefereeOffLeavesThePlayModeAloneButTheClockRuns) {
+TEST(ServerGame, RefereeOffLeavesThePlayModeAloneButTheClockRuns) {
   RuleSettings rules;
   rules.referee = false;
   Game game = playing_game(rules);
@@ -166,7 +166,7 @@ TEST(Game, RefereeOffLeavesThePlayModeAloneButTheClockRuns) {
   EXPECT_NEAR(game.game_time_s(), kStep, 1e-12);
 }
 
-TEST(Game, PassNeedsAStillBallCloseByAndNoOpponentNear) {
+TEST(ServerGame, PassNeedsAStillBallCloseByAndNoOpponentNear) {
   Game game = playing_game();
   FieldView view = ball_at(1.0, 0.0);
   view.players = {{TeamSide::left, 1, {0.7, 0.0, 0.4}}, {TeamSide::right, 1, {1.5, 0.0, 0.4}}};
@@ -179,7 +179,7 @@ TEST(Game, PassNeedsAStillBallCloseByAndNoOpponentNear) {
   EXPECT_EQ(game.play_mode(), PlayMode::play_on);
 }
 
-TEST(Game, DropBallKeepsTheBallOutOfThePenaltyAreaAndClearsBothTeams) {
+TEST(ServerGame, DropBallKeepsTheBallOutOfThePenaltyAreaAndClearsBothTeams) {
   Game game = playing_game();
   FieldView view = ball_at(14.5, 1.0);
   view.players = {{TeamSide::left, 1, {13.0, 1.0, 0.4}}, {TeamSide::right, 1, {13.5, 1.0, 0.4}}};

@@ -46,7 +46,7 @@ struct Fixture {
   AgentId id = 0;
 };
 
-TEST(Match, PerceptValuesAreTheSimsRoundedToTwoDecimals) {
+TEST(ServerMatch, PerceptValuesAreTheSimsRoundedToTwoDecimals) {
   Fixture f;
   f.match.agent_frame(f.id, "(lle4 -1)(rae1 2)");
   for (int i = 0; i < 5; ++i) f.match.step();
@@ -70,7 +70,7 @@ TEST(Match, PerceptValuesAreTheSimsRoundedToTwoDecimals) {
   }
 }
 
-TEST(Match, GroundTruthSensesWhenConfigured) {
+TEST(ServerMatch, GroundTruthSensesWhenConfigured) {
   Settings settings;
   settings.senses = {true, true, true};
   Fixture f(settings);
@@ -110,7 +110,7 @@ std::vector<std::string> shapes(const protocol::MonitorFrame& frame) {
   return out;
 }
 
-TEST(Match, MonitorFramesHaveTheRecordedTreeNodeOrderAndItems) {
+TEST(ServerMatch, MonitorFramesHaveTheRecordedTreeNodeOrderAndItems) {
   // monitor.txt frame 3: full state after init of team "ref", unum 1; frame 4: the first delta.
   const auto recorded = fixture_lines("monitor.txt");
   ASSERT_GE(recorded.size(), 5u);
@@ -148,7 +148,7 @@ TEST(Match, MonitorFramesHaveTheRecordedTreeNodeOrderAndItems) {
   }
 }
 
-TEST(Match, TrainerCommandsActAtTheNextStepInArrivalOrder) {
+TEST(ServerMatch, TrainerCommandsActAtTheNextStepInArrivalOrder) {
   Fixture f;
   f.match.trainer_frame("(ball (pos 1 1 0.042))(ball (pos 4 -3 0.042))(playMode PlayOn)");
   EXPECT_EQ(f.match.game().play_mode(), PlayMode::before_kick_off);
@@ -164,7 +164,7 @@ TEST(Match, TrainerCommandsActAtTheNextStepInArrivalOrder) {
   EXPECT_NEAR(truth.torso.rotation.col(1).x(), 1.0, 0.01);
 }
 
-TEST(Match, InitFailuresLeaveTheRobotTeamlessHighAbove) {
+TEST(ServerMatch, InitFailuresLeaveTheRobotTeamlessHighAbove) {
   Match match{Settings{}};
   const AgentId a = match.connect_agent();
   const AgentId b = match.connect_agent();

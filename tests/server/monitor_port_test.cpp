@@ -58,7 +58,7 @@ struct Monitor {
   protocol::MonitorScene scene;
 };
 
-TEST(MonitorPort, FullFrameOnConnectThenDeltasOfTheSameTreeAndAFullFrameForANewAgent) {
+TEST(ServerMonitorPort, FullFrameOnConnectThenDeltasOfTheSameTreeAndAFullFrameForANewAgent) {
   RunningServer server(test_settings());
   Monitor monitor(server.monitor_port());
   protocol::MonitorFrameKind kind{};
@@ -93,7 +93,7 @@ TEST(MonitorPort, FullFrameOnConnectThenDeltasOfTheSameTreeAndAFullFrameForANewA
   EXPECT_TRUE(saw_full);
 }
 
-TEST(MonitorPort, TrainerCommandsMoveBallAndRobotAndSetThePlayMode) {
+TEST(ServerMonitorPort, TrainerCommandsMoveBallAndRobotAndSetThePlayMode) {
   RunningServer server(test_settings());
   Monitor monitor(server.monitor_port());
   ASSERT_TRUE(monitor.next());
@@ -120,7 +120,7 @@ TEST(MonitorPort, TrainerCommandsMoveBallAndRobotAndSetThePlayMode) {
   EXPECT_EQ(monitor.scene.state().play_mode, 3);  // PlayOn
 }
 
-TEST(MonitorPort, BeamActsBeforeKickOffButNotInPlayOn) {
+TEST(ServerMonitorPort, BeamActsBeforeKickOffButNotInPlayOn) {
   RunningServer server(test_settings());
   Monitor monitor(server.monitor_port());
   ASSERT_TRUE(monitor.next());
@@ -149,7 +149,7 @@ TEST(MonitorPort, BeamActsBeforeKickOffButNotInPlayOn) {
   EXPECT_NEAR(torso_xy()[1], 2.0, 0.1);
 }
 
-TEST(MonitorPort, KillRemovesTheRobotAndKillsimStopsTheServer) {
+TEST(ServerMonitorPort, KillRemovesTheRobotAndKillsimStopsTheServer) {
   RunningServer server(test_settings());
   Monitor monitor(server.monitor_port());
   ASSERT_TRUE(monitor.next());

@@ -66,7 +66,7 @@ int wait_exit(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-TEST(Program, PrintsItsPortsFirstEvenWhenQuietAndEndsCleanlyOnSigterm) {
+TEST(ServerProgram, PrintsItsPortsFirstEvenWhenQuietAndEndsCleanlyOnSigterm) {
   Child child = spawn({"--sync", "--agent-port", "0", "--server-port", "0", "--quiet"});
   const std::string line = read_line(child.out);
   unsigned agent_port = 0;
@@ -84,13 +84,13 @@ TEST(Program, PrintsItsPortsFirstEvenWhenQuietAndEndsCleanlyOnSigterm) {
   EXPECT_EQ(read_all(child.out), "");  // nothing but the contract line on stdout
 }
 
-TEST(Program, MaxTimeEndsTheRun) {
+TEST(ServerProgram, MaxTimeEndsTheRun) {
   Child child = spawn({"--no-realtime", "--agent-port", "0", "--server-port", "0", "--max-time", "1"});
   ASSERT_EQ(read_line(child.out).rfind("listening agent=", 0), 0u);
   EXPECT_EQ(wait_exit(child.pid), 0);
 }
 
-TEST(Program, AConfigErrorNamesFileLineAndKey) {
+TEST(ServerProgram, AConfigErrorNamesFileLineAndKey) {
   const std::string path = ::testing::TempDir() + "bad-server.toml";
   std::ofstream(path) << "[rules]\nreferee = true\nhalf_time = 300\n";
   Child child = spawn({"--config", path, "--agent-port", "0", "--server-port", "0"});
@@ -99,7 +99,7 @@ TEST(Program, AConfigErrorNamesFileLineAndKey) {
   EXPECT_NE(err.find(path + ":3: [rules] half_time: unknown key"), std::string::npos) << err;
 }
 
-TEST(Program, VersionAndATakenPort) {
+TEST(ServerProgram, VersionAndATakenPort) {
   Child version = spawn({"--version"});
   EXPECT_EQ(read_all(version.out).rfind("gaitforge-server ", 0), 0u);
   EXPECT_EQ(wait_exit(version.pid), 0);

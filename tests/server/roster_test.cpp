@@ -12,7 +12,7 @@ Granted granted(const InitOutcome& outcome) {
 
 bool refused(const InitOutcome& outcome) { return std::holds_alternative<Refused>(outcome); }
 
-TEST(Roster, FirstTeamIsLeftSecondRightThirdRefused) {
+TEST(ServerRoster, FirstTeamIsLeftSecondRightThirdRefused) {
   Roster roster(RuleSettings{}, FieldSettings{});
   EXPECT_EQ(granted(roster.init("A", 1, 0)).side, TeamSide::left);
   EXPECT_EQ(granted(roster.init("B", 1, 0)).side, TeamSide::right);
@@ -21,7 +21,7 @@ TEST(Roster, FirstTeamIsLeftSecondRightThirdRefused) {
   EXPECT_EQ(roster.team_name(TeamSide::right), "B");
 }
 
-TEST(Roster, UnumZeroTakesTheLowestFreeNumberAndATakenNumberIsRefused) {
+TEST(ServerRoster, UnumZeroTakesTheLowestFreeNumberAndATakenNumberIsRefused) {
   Roster roster(RuleSettings{}, FieldSettings{});
   EXPECT_EQ(granted(roster.init("A", 2, 0)).unum, 2);
   EXPECT_EQ(granted(roster.init("A", 0, 0)).unum, 1);
@@ -31,7 +31,7 @@ TEST(Roster, UnumZeroTakesTheLowestFreeNumberAndATakenNumberIsRefused) {
   EXPECT_EQ(granted(roster.init("A", 0, 0)).unum, 2);
 }
 
-TEST(Roster, HeteroLimitsAndTheNumberKeptAfterATypeRefusal) {
+TEST(ServerRoster, HeteroLimitsAndTheNumberKeptAfterATypeRefusal) {
   Roster roster(RuleSettings{}, FieldSettings{});
   for (int unum = 1; unum <= 7; ++unum) granted(roster.init("A", unum, 0));
   EXPECT_TRUE(refused(roster.init("A", 8, 0)));  // an eighth of one type
@@ -41,7 +41,7 @@ TEST(Roster, HeteroLimitsAndTheNumberKeptAfterATypeRefusal) {
   EXPECT_TRUE(refused(roster.init("A", 11, 1)));  // 7 + 3 = 10 > 9 of two types
 }
 
-TEST(Roster, AtLeastThreeTypesOnceTheTeamFillsUp) {
+TEST(ServerRoster, AtLeastThreeTypesOnceTheTeamFillsUp) {
   Roster roster(RuleSettings{}, FieldSettings{});
   for (int unum = 1; unum <= 5; ++unum) granted(roster.init("A", unum, 0));
   for (int unum = 6; unum <= 9; ++unum) granted(roster.init("A", unum, 1));
@@ -50,7 +50,7 @@ TEST(Roster, AtLeastThreeTypesOnceTheTeamFillsUp) {
   EXPECT_TRUE(refused(roster.init("A", 11, 9)));  // no such type
 }
 
-TEST(Roster, LineUpColumnsAsTheUpstreamCode) {
+TEST(ServerRoster, LineUpColumnsAsTheUpstreamCode) {
   Roster roster(RuleSettings{}, FieldSettings{});
   EXPECT_EQ(roster.next_line_up_position(TeamSide::left), Eigen::Vector2d(-14.2, 9.2));
   EXPECT_TRUE(roster.next_line_up_position(TeamSide::left).isApprox(Eigen::Vector2d(-14.2, 8.0)));
