@@ -1,7 +1,9 @@
 // Agent-sync cycles per second with one NAO under a periodic gait: stepping the sim in-process,
 // the match without sockets (protocol work added), and the server over TCP with a minimal
 // client; plus start-up time and peak memory of the gaitforge-server program.
+#include <fcntl.h>
 #include <signal.h>
+#include <time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,6 +24,21 @@ namespace {
 
 constexpr std::array<const char*, 6> kLegEffectors = {"lle2", "lle3", "lle4", "lle5", "rle3", "rle4"};
 
+// CPU time of the whole process (every thread: the server's and the client's), in microseconds.
+double process_cpu_us() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) / 1e3;
+}
+
+// Counters every cycle benchmark reports: the rate, and the CPU of all threads per cycle (on a
+// loaded machine wall time says little; CPU time is the figure to compare).
+void report(benchmark::State& state, double cpu_start_us) {
+  const double cycles = static_cast<double>(state.iterations());
+  state.counters["cycles/s"] = benchmark::Counter(cycles, benchmark::Counter::kIsRate);
+  state.counters["all_threads_cpu_us/cycle"] = (process_cpu_us() - cpu_start_us) / cycles;
+}
+
 double gait_velocity(int cycle, int joint) {
   return 1.5 * std::sin(2.0 * M_PI * cycle / 25.0 + joint);
 }
@@ -40,6 +57,7 @@ void BM_SimStepInProcess(benchmark::State& state) {
   sim::World world;
   const sim::RobotId robot = *sim::add_robot(world, 0, {Eigen::Vector3d(-13, 0, 0.4), -90});
   int cycle = 0;
+  const double cpu_start = process_cpu_us();
   for (auto _ : state) {
     for (std::size_t j = 0; j < kLegEffectors.size(); ++j) {
       sim::set_joint_velocity(world, robot, *nao::joint_by_effector(kLegEffectors[j]), gait_velocity(cycle, static_cast<int>(j)));
@@ -48,7 +66,7 @@ void BM_SimStepInProcess(benchmark::State& state) {
     benchmark::DoNotOptimize(sim::read_sensors(world, robot));
     ++cycle;
   }
-  state.counters["cycles/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  report(state, cpu_start);
 }
 BENCHMARK(BM_SimStepInProcess)->Unit(benchmark::kMicrosecond)->MinTime(2.0)->UseRealTime();
 
@@ -60,13 +78,14 @@ void BM_MatchStepWithProtocol(benchmark::State& state) {
   match.agent_frame(id, "(init (unum 1)(teamname bench))");
   match.step();
   int cycle = 0;
+  const double cpu_start = process_cpu_us();
   for (auto _ : state) {
     match.agent_frame(id, gait_frame(cycle++));
     match.step();
     benchmark::DoNotOptimize(match.percept(id));
     if (cycle % 2 == 0) benchmark::DoNotOptimize(match.delta_monitor_frame());
   }
-  state.counters["cycles/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  report(state, cpu_start);
 }
 BENCHMARK(BM_MatchStepWithProtocol)->Unit(benchmark::kMicrosecond)->MinTime(2.0)->UseRealTime();
 
@@ -81,6 +100,7 @@ void BM_ServerSyncOverTcp(benchmark::State& state) {
   }
   agent.send_frame("(init (unum 1)(teamname bench))(syn)");
   int cycle = 0;
+  const double cpu_start = process_cpu_us();
   for (auto _ : state) {
     if (!agent.receive()) {
       state.SkipWithError("percept missing");
@@ -88,7 +108,7 @@ void BM_ServerSyncOverTcp(benchmark::State& state) {
     }
     agent.send_frame(gait_frame(cycle++));
   }
-  state.counters["cycles/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  report(state, cpu_start);
 }
 BENCHMARK(BM_ServerSyncOverTcp)->Unit(benchmark::kMicrosecond)->MinTime(2.0)->UseRealTime();
 
@@ -103,10 +123,26 @@ long peak_rss_kib(pid_t pid) {
 
 // Start-up: fork/exec to the contract line on stdout. Peak RSS after 500 sync cycles with one
 // robot under the gait.
+double spawn_version_ms() {
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    execl(GAITFORGE_BIN_DIR "/gaitforge-server", "gaitforge-server", "--version", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 void BM_ProgramStartupAndPeakMemory(benchmark::State& state) {
   double startup_ms_total = 0.0;
+  double version_ms_total = 0.0;
   long rss_kib = 0;
   for (auto _ : state) {
+    version_ms_total += spawn_version_ms();
     int out[2];
     if (pipe(out) != 0) break;
     const auto start = std::chrono::steady_clock::now();
@@ -140,6 +176,8 @@ void BM_ProgramStartupAndPeakMemory(benchmark::State& state) {
     close(out[0]);
   }
   state.counters["startup_ms"] = startup_ms_total / static_cast<double>(state.iterations());
+  // The same exec and dynamic linking without serving: what start-up costs before our code runs.
+  state.counters["exec_version_ms"] = version_ms_total / static_cast<double>(state.iterations());
   state.counters["peak_rss_MiB"] = static_cast<double>(rss_kib) / 1024.0;
 }
 BENCHMARK(BM_ProgramStartupAndPeakMemory)->Unit(benchmark::kMillisecond)->Iterations(10)->UseRealTime();
