@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "gaitforge/protocol/framing.hpp"
+#include "gaitforge/protocol/trainer.hpp"
 
 namespace gaitforge::agent {
 namespace {
@@ -167,9 +168,20 @@ class Session {
 
   Result<bool> drain_monitor() {
     if (!has_monitor_) return true;
+    bool ask_for_full_state = false;
     while (std::optional<std::string_view> frame = monitor_.decoder().next()) {
       Result<bool> applied = trial_.on_monitor_frame(*frame);
-      if (!applied.ok() && ++bad_monitor_frames_ <= 3) spdlog::warn("{}", applied.error().message);
+      if (!applied.ok()) {
+        if (++bad_monitor_frames_ <= 3) spdlog::warn("{}", applied.error().message);
+        ask_for_full_state = true;
+      }
+    }
+    if (ask_for_full_state) {
+      // A delta that does not fit the scene copy: a full state puts it right again.
+      std::string request;
+      protocol::write_trainer_command(protocol::RequestFullState{}, request);
+      Result<bool> sent = monitor_.send(request);
+      if (!sent.ok()) return sent;
     }
     if (monitor_.decoder().failed()) return frame_error(monitor_);
     return true;
