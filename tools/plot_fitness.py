@@ -36,6 +36,8 @@ def main():
     generations, best, mean = read_generations(csv_path)
     if not generations:
         sys.exit(f"plot_fitness: {csv_path} has no generation yet")
+    if not all(math.isfinite(v) for v in best + mean):
+        sys.exit(f"plot_fitness: {csv_path} holds a non-finite fitness")
 
     fig, ax = plt.subplots(figsize=(7, 4.5), dpi=120)
     ax.plot(generations, best, "k.", markersize=4, label="best fitness")
@@ -47,8 +49,6 @@ def main():
     ax.set_title(f"Best: {best[-1]:.5g}   Mean: {mean[-1]:.5g}")
     ax.legend()
     ax.grid(True, alpha=0.3)
-    if not all(math.isfinite(v) for v in best + mean):
-        sys.exit(f"plot_fitness: {csv_path} holds a non-finite fitness")
     fig.tight_layout()
     out = args.out or args.run_dir / "fitness.png"
     fig.savefig(out)

@@ -42,7 +42,7 @@ void Progress::draw_bar() {
   const std::size_t remaining = generations_ > generation_ + 1 ? generations_ - generation_ - 1 : 0;
   left += seconds_per_generation_ * static_cast<double>(remaining);
   const bool known = evaluated_ > 0 || seconds_per_generation_ > 0;
-  fmt::print(out_, "\r\033[Kgen {}/{} [{}{}] {}/{}  ETA {}", generation_ + 1, generations_, std::string(filled, '#'),
+  fmt::print(out_, "\r\033[Kgen {} ({}/{}) [{}{}] {}/{}  ETA {}", generation_, generation_ + 1, generations_, std::string(filled, '#'),
              std::string(kWidth - filled, '.'), evaluated_, to_evaluate_, known ? duration_text(left) : "?");
   std::fflush(out_);
   bar_drawn_ = true;

@@ -107,6 +107,29 @@ TEST(ga_file_loop, OverridesAreKeptForTheRun) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "run" / "gen-000" / "ind-006"));
 }
 
+TEST(ga_file_loop, StopsOnGoalStallAndWallClock) {
+  struct Case {
+    std::string stop_lines;
+    std::string reason;
+  };
+  const Case cases[] = {
+      {"fitness_goal = 4.0", "stopped: fitness goal reached after "},
+      // Any improvement below 1e9 counts as a stall: generations 1 and 2 stall, then it stops.
+      {"stall_generations = 2\nstall_tolerance = 1e9", "stopped: best fitness stalled after 3 generations"},
+      {"max_wall_s = 0.001", "stopped: wall-clock limit reached after 1 generations"},
+  };
+  for (const Case& c : cases) {
+    TempDir dir;
+    SphereRun setup;
+    setup.generations = 50;
+    setup.stop_lines = c.stop_lines;
+    const ProgramRun run = run_program(evolve_command(write_sphere_config(dir.path(), setup), dir.path() / "run", 2), dir.path(), 60);
+    ASSERT_TRUE(run.exit.success()) << run.output;
+    EXPECT_NE(run.output.find(c.reason), std::string::npos) << run.output;
+    EXPECT_LT(read_lines(dir.path() / "run" / "generations.csv").size(), 50u);
+  }
+}
+
 TEST(ga_file_loop, RefusesABadConfigAndAnExistingRun) {
   TempDir dir;
   write_text(dir.path() / "bad.toml", "[ga]\npopulation = 0\n");

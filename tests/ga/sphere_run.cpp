@@ -20,6 +20,7 @@ mutation_rate = 0.5
 
 [stop]
 generations = {}
+{}
 
 [genes]
 x1 = [-5.0, 5.0]
@@ -37,7 +38,7 @@ retries = 1
 penalty = 1000.0
 workers = {}
 )",
-                                       run.seed, run.population, run.generations, command, run.timeout_s, run.workers);
+                                       run.seed, run.population, run.generations, run.stop_lines, command, run.timeout_s, run.workers);
   const std::filesystem::path file = dir / "sphere.toml";
   write_text(file, text);
   return file;

@@ -20,6 +20,7 @@ struct SphereRun {
   std::string fault;     // see sphere_evaluator.cpp
   std::string fault_on;
   bool fault_once = false;
+  std::string stop_lines;  // more [stop] settings, as TOML lines
 };
 
 // Writes the run's config into `dir` and returns its path.
