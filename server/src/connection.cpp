@@ -14,11 +14,13 @@ double seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 
 }  // namespace
 
-Connection::Connection(boost::asio::ip::tcp::socket socket, std::string label, const NetworkSettings& limits)
+Connection::Connection(boost::asio::ip::tcp::socket socket, std::string label, const NetworkSettings& limits,
+                       int send_buffer_bytes)
     : socket_(std::move(socket)), label_(std::move(label)), limits_(limits), decoder_(limits.max_frame_bytes) {
   boost::system::error_code ignored;
   socket_.non_blocking(true, ignored);
   socket_.set_option(boost::asio::ip::tcp::no_delay(true), ignored);
+  socket_.set_option(boost::asio::socket_base::send_buffer_size(send_buffer_bytes), ignored);
 }
 
 void Connection::start() { arm_read(); }

@@ -22,7 +22,10 @@ using Clock = std::chrono::steady_clock;
 
 class Connection : public std::enable_shared_from_this<Connection> {
  public:
-  Connection(boost::asio::ip::tcp::socket socket, std::string label, const NetworkSettings& limits);
+  // `send_buffer_bytes` fixes the kernel's send buffer: it bounds the memory a client that stops
+  // reading can hold, and lets the stall limit see such a client soon.
+  Connection(boost::asio::ip::tcp::socket socket, std::string label, const NetworkSettings& limits,
+             int send_buffer_bytes);
 
   // Starts watching the socket for input.
   void start();

@@ -25,6 +25,9 @@ constexpr auto kCycle = std::chrono::milliseconds(20);
 // The loop wakes at least this often to check the limits, also when nothing happens.
 constexpr auto kTick = std::chrono::milliseconds(50);
 constexpr std::size_t kMaxClientsPerPort = 256;
+// Kernel send buffers: many percepts (< 16 KiB each), and several full monitor frames of 22 robots.
+constexpr int kAgentSendBufferBytes = 64 * 1024;
+constexpr int kMonitorSendBufferBytes = 1024 * 1024;
 
 std::string peer_label(std::string_view kind, int id, const tcp::socket& socket) {
   boost::system::error_code error;
@@ -96,7 +99,8 @@ void Server::Impl::accept_agents() {
     } else {
       const AgentId id = match.connect_agent();
       std::string label = peer_label("agent", id, socket);
-      auto connection = std::make_shared<Connection>(std::move(socket), std::move(label), settings.network);
+      auto connection =
+          std::make_shared<Connection>(std::move(socket), std::move(label), settings.network, kAgentSendBufferBytes);
       spdlog::info("{}: connected", connection->label());
       connection->start();
       agents.emplace(id, AgentClient{connection, id});
@@ -116,7 +120,8 @@ void Server::Impl::accept_monitors() {
       spdlog::warn("monitor port: connection refused, {} clients already", monitors.size());
     } else {
       std::string label = peer_label("monitor", ++monitor_count, socket);
-      auto connection = std::make_shared<Connection>(std::move(socket), std::move(label), settings.network);
+      auto connection =
+          std::make_shared<Connection>(std::move(socket), std::move(label), settings.network, kMonitorSendBufferBytes);
       spdlog::info("{}: connected", connection->label());
       connection->start();
       new_monitors.push_back(connection);

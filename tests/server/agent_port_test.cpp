@@ -199,5 +199,29 @@ TEST(ServerAgentPort, TwoTeamsSeveralAgentsSayAndHear) {
   }
 }
 
+TEST(ServerAgentPort, HeteroTypeFourHasToeJoints) {
+  RunningServer server(test_settings());
+  TcpClient agent(server.agent_port());
+  agent.send_frame("(scene rsg/agent/nao/nao_hetero.rsg 4)");
+  const protocol::Percept p = parse(receive_percept(agent));
+  EXPECT_EQ(p.joints.size(), 24u);
+  const bool toes = std::any_of(p.joints.begin(), p.joints.end(), [](const auto& j) { return j.name == "llj7"; });
+  EXPECT_TRUE(toes);
+}
+
+TEST(ServerAgentPort, RealTimeModeSendsPerceptsWithoutWaitingForSyn) {
+  Settings settings = test_settings(false);
+  settings.timing.realtime = true;
+  RunningServer server(settings);
+  TcpClient agent(server.agent_port());
+  agent.send_frame("(scene rsg/agent/nao/nao.rsg)");
+  double previous = 0.0;
+  for (int i = 0; i < 5; ++i) {
+    const protocol::Percept p = parse(receive_percept(agent));
+    if (i > 0) EXPECT_NEAR(*p.time_s - previous, 0.02, 1e-9);  // one physics step per cycle
+    previous = *p.time_s;
+  }
+}
+
 }  // namespace
 }  // namespace gaitforge::server::testing

@@ -49,7 +49,8 @@ TEST(ServerFaults, GarbageBytesDropOnlyThatClient) {
   GoodAgent good(server.agent_port());
   ASSERT_TRUE(good.steps(3));
   TcpClient garbage(server.agent_port());
-  garbage.send_raw(std::string("\xff\xfe garbage that is no frame at all \x01\x02\x03", 40));
+  const char bytes[] = "\xff\xfe garbage that is no frame at all \x01\x02\x03";
+  garbage.send_raw(std::string_view(bytes, sizeof bytes - 1));
   EXPECT_TRUE(garbage.wait_closed());
   TcpClient monitor_garbage(server.monitor_port());
   monitor_garbage.send_raw("GET / HTTP/1.1\r\nHost: x\r\n\r\n");
@@ -121,8 +122,10 @@ TEST(ServerFaults, AClientThatNeverReadsIsDroppedAndSlowsNobody) {
   Settings settings = fault_settings();
   settings.timing.sync = false;  // fast mode: cycles as fast as the CPU allows
   RunningServer server(settings);
-  TcpClient never_reads(server.monitor_port());
-  TcpClient agent_never_reads(server.agent_port());
+  // Small receive buffers, so the server's send queues fill in a few hundred cycles.
+  constexpr int kReceiveBuffer = 4096;
+  TcpClient never_reads(server.monitor_port(), kReceiveBuffer);
+  TcpClient agent_never_reads(server.agent_port(), kReceiveBuffer);
   agent_never_reads.send_frame("(scene rsg/agent/nao/nao.rsg)");
   TcpClient reader(server.agent_port());
   reader.send_frame("(scene rsg/agent/nao/nao.rsg)");

@@ -181,5 +181,36 @@ TEST(ServerMatch, InitFailuresLeaveTheRobotTeamlessHighAbove) {
   EXPECT_GT(sim::robot_truth(match.world(), *match.robot_of(b)).torso.position_m.z(), 9.0);
 }
 
+TEST(ServerMatch, KickOffTimeScoreDropBallAndFullStateRequests) {
+  Fixture f;
+  f.match.full_monitor_frame();
+  EXPECT_FALSE(f.match.needs_full_frame());
+  // The time first: a kick-off running for longer than 15 s of game time ends in a drop ball.
+  f.match.trainer_frame("(time 42)(kickOff Right)(score (left 2)(right 1))(reqfullstate)");
+  f.match.step();
+  EXPECT_EQ(f.match.game().play_mode(), PlayMode::kick_off_right);
+  EXPECT_NEAR(f.match.game().game_time_s(), 42.02, 1e-9);  // set, then one step of the clock
+  EXPECT_EQ(f.match.game().score_left(), 2);
+  EXPECT_EQ(f.match.game().score_right(), 1);
+  EXPECT_TRUE(f.match.needs_full_frame());
+  const protocol::Percept p = percept_of(f.match, f.id);
+  EXPECT_EQ(p.game_state->play_mode, "KickOff_Right");
+  EXPECT_EQ(p.game_state->score_left, 2);
+  f.match.trainer_frame("(ball (pos 14.5 1 0.042))(dropBall)");
+  f.match.step();
+  EXPECT_EQ(f.match.game().play_mode(), PlayMode::play_on);
+  EXPECT_NEAR(sim::ball(f.match.world()).position_m.x(), 13.2, 0.02);  // out of the penalty area
+}
+
+TEST(ServerMatch, SelectThenAgentPosMovesTheSelectedRobot) {
+  Fixture f;
+  // On the own half: before kick-off the referee would push it back from the other one.
+  f.match.trainer_frame("(select (team Left)(unum 1))(agent (pos -2 3 0.5))");
+  f.match.step();
+  const auto truth = sim::robot_truth(f.match.world(), *f.match.robot_of(f.id));
+  EXPECT_NEAR(truth.torso.position_m.x(), -2.0, 0.01);
+  EXPECT_NEAR(truth.torso.position_m.y(), 3.0, 0.01);
+}
+
 }  // namespace
 }  // namespace gaitforge::server

@@ -18,7 +18,8 @@ using namespace std::chrono_literals;
 
 class TcpClient {
  public:
-  explicit TcpClient(std::uint16_t port);
+  // receive_buffer_bytes > 0 sets SO_RCVBUF before connecting.
+  explicit TcpClient(std::uint16_t port, int receive_buffer_bytes = 0);
   ~TcpClient();
   TcpClient(TcpClient&& other) noexcept;
   TcpClient(const TcpClient&) = delete;
