@@ -40,6 +40,14 @@ void write_colour(std::string& out, std::string_view name, const Rgba& c) {
   out.push_back(')');
 }
 
+// " (SLT m0 ... m15)" when the node carries a transform.
+void write_slt(const SceneNode& n, std::string& out) {
+  if (!n.slt) return;
+  out.append(" (SLT");
+  append_numbers(out, n.slt->data(), 16);
+  out.push_back(')');
+}
+
 void write_full_attributes(const SceneNode& n, std::string& out) {
   switch (n.kind) {
     case SceneNodeKind::transform:
@@ -80,11 +88,7 @@ void write_full_attributes(const SceneNode& n, std::string& out) {
       break;
     }
     case SceneNodeKind::unchanged:
-      if (n.slt) {
-        out.append(" (SLT");
-        append_numbers(out, n.slt->data(), 16);
-        out.push_back(')');
-      }
+      write_slt(n, out);
       break;
   }
 }
@@ -99,11 +103,7 @@ void write_delta_attributes(const SceneNode& n, std::string& out) {
     case SceneNodeKind::transform:
     case SceneNodeKind::light:
     case SceneNodeKind::unchanged:
-      if (n.slt) {
-        out.append(" (SLT");
-        append_numbers(out, n.slt->data(), 16);
-        out.push_back(')');
-      }
+      write_slt(n, out);
       break;
   }
 }
@@ -126,14 +126,11 @@ void write_monitor_game_state(const MonitorGameState& s, std::string& out) {
   optional_item(out, "score_right", s.score_right);
   optional_item(out, "play_mode", s.play_mode);
   for (const Foul& f : s.fouls) {
-    out.append("(foul ");
-    append_int(out, f.index);
-    out.push_back(' ');
-    append_int(out, f.type);
-    out.push_back(' ');
-    append_int(out, f.team);
-    out.push_back(' ');
-    append_int(out, f.unum);
+    out.append("(foul");
+    for (int value : {f.index, f.type, f.team, f.unum}) {
+      out.push_back(' ');
+      append_int(out, value);
+    }
     out.push_back(')');
   }
   optional_item(out, "pass_mode_score_wait_left", s.pass_mode_score_wait_left_s);

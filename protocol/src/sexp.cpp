@@ -102,17 +102,18 @@ Status parse_sexp(std::string_view frame, Document& doc, const SexpLimits& limit
 
   const char* p = begin;
   while (p < end) {
-    if (kPlainAtomByte[static_cast<unsigned char>(*p)] && *p != ';') {
-      // Most tokens are plain atoms: scan them with one table test per byte. (A `;` inside an
-      // atom is part of it; at a token start it opens a comment.)
+    if ((kPlainAtomByte[static_cast<unsigned char>(*p)] && *p != ';') || *p == '\\') {
+      // Atoms are most tokens: one table test per byte. A `;` inside an atom is part of it (at a
+      // token start it opens a comment); a backslash escapes the next byte if that is one of
+      // " ( ) ' \ and is literal otherwise.
       const char* start = p;
-      do ++p; while (p < end && kPlainAtomByte[static_cast<unsigned char>(*p)]);
       bool escaped = false;
-      while (p < end && *p == '\\') {
+      while (true) {
+        while (p < end && kPlainAtomByte[static_cast<unsigned char>(*p)]) ++p;
+        if (p == end || *p != '\\') break;
         const bool escape = p + 1 < end && is_escapable(p[1]);
         escaped |= escape;
         p += escape ? 2 : 1;
-        while (p < end && kPlainAtomByte[static_cast<unsigned char>(*p)]) ++p;
       }
       add(start, static_cast<std::size_t>(p - start), NodeKind::atom).escaped = escaped;
       continue;
@@ -167,20 +168,9 @@ Status parse_sexp(std::string_view frame, Document& doc, const SexpLimits& limit
         ++p;
         break;
       }
-      case ByteClass::backslash: {  // an atom that starts with a backslash
-        const char* start = p;
-        bool escaped = false;
-        while (p < end && *p == '\\') {
-          const bool escape = p + 1 < end && is_escapable(p[1]);
-          escaped |= escape;
-          p += escape ? 2 : 1;
-          while (p < end && kPlainAtomByte[static_cast<unsigned char>(*p)]) ++p;
-        }
-        add(start, static_cast<std::size_t>(p - start), NodeKind::atom).escaped = escaped;
-        break;
-      }
-      case ByteClass::atom:  // handled above
-        break;
+      case ByteClass::atom:
+      case ByteClass::backslash:
+        break;  // handled above
       case ByteClass::nul:
         return finish(p, "NUL byte");
       case ByteClass::squote:

@@ -60,6 +60,13 @@ TEST(protocol_sexp, QuotedStringsAndEscapes) {
   std::string scratch;
   EXPECT_EQ(unescape(list.child(2).node(), scratch), "a(b");
   EXPECT_EQ(unescape(list.child(3).node(), scratch), "q\"x");
+
+  const Document leading = parse_sexp(R"((\(x a\b))");  // escape at the start; \b stays literal
+  ASSERT_FALSE(leading.error());
+  const auto l = *leading.roots().begin();
+  ASSERT_EQ(l.size(), 2u);
+  EXPECT_EQ(unescape(l.child(0).node(), scratch), "(x");
+  EXPECT_EQ(unescape(l.child(1).node(), scratch), "a\\b");
 }
 
 TEST(protocol_sexp, NestedListsAndEmptyList) {
