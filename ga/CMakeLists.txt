@@ -5,6 +5,7 @@ add_library(gaitforge_ga
   src/command_template.cpp
   src/config.cpp
   src/coordinator.cpp
+  src/executor_factory.cpp
   src/fitness_file.cpp
   src/journal.cpp
   src/local_executor.cpp
@@ -18,6 +19,9 @@ add_library(gaitforge_ga
   src/rng.cpp
   src/run_folder.cpp
   src/self_path.cpp
+  src/slurm_executor.cpp
+  src/slurm_manifest.cpp
+  src/slurm_queue.cpp
   src/stop_signal.cpp
   src/trial_runner.cpp)
 target_include_directories(gaitforge_ga PUBLIC include)
@@ -25,6 +29,11 @@ target_link_libraries(gaitforge_ga PUBLIC tomlplusplus::tomlplusplus PRIVATE fmt
 
 add_executable(gaitforge-evolve app/evolve_main.cpp)
 target_link_libraries(gaitforge-evolve PRIVATE gaitforge_ga CLI11::CLI11 fmt::fmt)
+# --executor slurm runs this beside gaitforge-evolve on the cluster's nodes.
+add_dependencies(gaitforge-evolve gaitforge-slurm-worker)
+
+add_executable(gaitforge-slurm-worker app/slurm_worker_main.cpp)
+target_link_libraries(gaitforge-slurm-worker PRIVATE gaitforge_ga CLI11::CLI11 fmt::fmt)
 
 add_executable(gaitforge-trial app/trial_main.cpp)
 target_link_libraries(gaitforge-trial PRIVATE gaitforge_ga CLI11::CLI11 fmt::fmt)

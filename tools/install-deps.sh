@@ -10,6 +10,7 @@ packages=(
   libcli11-dev libtomlplusplus-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib
+  slurm-wlm munge                 # the Slurm executor's tests start a one-node cluster
 )
 
 missing=()

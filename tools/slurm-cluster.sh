@@ -19,6 +19,15 @@ stop() {
   rm -rf "$dir"
 }
 
+free_port() {  # free_port LOW: a port in [LOW, LOW + 20000) that nothing listens on
+  local p
+  for _ in $(seq 50); do
+    p=$(($1 + RANDOM % 20000))
+    (exec 3<>"/dev/tcp/127.0.0.1/$p") 2>/dev/null || { echo "$p"; return 0; }
+  done
+  return 1
+}
+
 wait_for() {  # wait_for SECONDS COMMAND...
   local t=$1; shift
   for _ in $(seq $((t * 10))); do "$@" >/dev/null 2>&1 && return 0; sleep 0.1; done
@@ -29,6 +38,8 @@ start() {
   for b in munged slurmctld slurmd sbatch squeue scancel sinfo; do
     command -v "$b" >/dev/null || { echo "slurm-cluster: $b not installed (apt-get install slurm-wlm munge)" >&2; exit 2; }
   done
+  # A start that fails half-way stops what it started.
+  trap 'tail -5 "$dir"/log/*.log >&2 2>/dev/null || true; stop' EXIT
   mkdir -p "$dir"/{munge,state,spool,log}
   chmod 0755 "$dir" "$dir/munge"
   dd if=/dev/urandom of="$dir/munge/munge.key" bs=1024 count=1 status=none
@@ -42,8 +53,8 @@ ClusterName=gaitforge
 SlurmctldHost=$host(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
-SlurmctldPort=$((20000 + RANDOM % 20000))
-SlurmdPort=$((40001 + RANDOM % 20000))
+SlurmctldPort=$(free_port 20000)
+SlurmdPort=$(free_port 40001)
 AuthType=auth/munge
 AuthInfo=socket=$dir/munge/munge.socket
 CredType=cred/munge
@@ -77,10 +88,10 @@ CONF
   slurmctld -i -f "$SLURM_CONF"
   slurmd -f "$SLURM_CONF"
   if ! wait_for 20 sh -c 'sinfo -h -o %t | grep -qE "^(idle|mix|alloc)"'; then
-    echo "slurm-cluster: the node did not come up; logs in $dir/log" >&2
-    tail -5 "$dir"/log/*.log >&2 || true
+    echo "slurm-cluster: the node did not come up" >&2
     exit 1
   fi
+  trap - EXIT
   echo "export SLURM_CONF=$SLURM_CONF"
 }
 

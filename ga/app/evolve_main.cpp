@@ -12,7 +12,7 @@
 #include "gaitforge/ga/algorithm_factory.hpp"
 #include "gaitforge/ga/config.hpp"
 #include "gaitforge/ga/coordinator.hpp"
-#include "gaitforge/ga/local_executor.hpp"
+#include "gaitforge/ga/executor_factory.hpp"
 #include "gaitforge/ga/operators.hpp"
 #include "gaitforge/ga/params_file.hpp"
 #include "gaitforge/ga/self_path.hpp"
@@ -27,6 +27,7 @@ struct Options {
   std::string out;
   std::string resume;
   std::size_t workers = 0;
+  std::string executor = "local";
   RunOverrides overrides;
 };
 
@@ -57,6 +58,8 @@ int main(int argc, char** argv) {
   auto* out = app.add_option("--out", options.out, "run folder to create");
   auto* resume = app.add_option("--resume", options.resume, "continue the run in this folder");
   app.add_option("--workers", options.workers, "evaluations at once (default: [evaluation] workers, else one per core)");
+  app.add_option("--executor", options.executor, "where evaluations run: local (default) or slurm (settings in [slurm])")
+      ->check(CLI::IsMember({"local", "slurm"}));
   auto* seed = app.add_option("--seed", options.overrides.seed, "GA and simulator seed");
   auto* population = app.add_option("--population", options.overrides.population, "population size");
   auto* generations = app.add_option("--generations", options.overrides.generations, "generations to run (the initial one included)");
@@ -101,14 +104,18 @@ int main(int argc, char** argv) {
   auto algorithm = make_algorithm(cfg);
   if (!algorithm) return fail(algorithm.error().message);
   install_stop_handlers();
-  LocalExecutor executor({workers, cfg.evaluation.timeout_s, cfg.evaluation.retries}, stop_requested);
   Progress progress(stdout, ::isatty(STDOUT_FILENO) != 0, cfg.stop.generations);
+  const ExecutorChoice choice{options.executor, workers};
+  auto executor = make_executor(choice, cfg, folder, own_executable_dir(), stop_requested,
+                                [&progress](const std::string& line) { progress.message(line); });
+  if (!executor) return fail(executor.error().message);
   progress.message(fmt::format("{} {}: {} genes, population {} ({} elites, {} crossover, {} mutation), {} generations, "
-                               "seed {}, {} workers",
+                               "seed {}, {}",
                                resuming ? "resuming" : "run", folder.root.string(), cfg.genes.size(), cfg.ga.population,
-                               plan.elites, plan.crossover, plan.mutation, cfg.stop.generations, cfg.seed, workers));
+                               plan.elites, plan.crossover, plan.mutation, cfg.stop.generations, cfg.seed,
+                               describe_executor(choice, cfg)));
 
-  const CoordinatorContext context{cfg, folder, **algorithm, executor, progress, stop_requested, own_executable_dir()};
+  const CoordinatorContext context{cfg, folder, **algorithm, **executor, progress, stop_requested, own_executable_dir()};
   auto result = evolve(context);
   if (!result) return fail(result.error().message);
 

@@ -222,6 +222,31 @@ Status read_results(const ConfigReader& reader, const toml::table& results, RunC
   return success();
 }
 
+Status read_slurm(const ConfigReader& reader, const toml::table& slurm, RunConfig& config) {
+  if (Status s = reader.only_known(slurm, "slurm", {"partition", "time_limit_min", "cpus_per_task", "evaluations_per_task",
+                                                    "sbatch_options", "poll_s"});
+      !s) {
+    return s;
+  }
+  SlurmSettings& settings = config.slurm;
+  Status steps[] = {
+      reader.string(slurm, "slurm", "partition", settings.partition),
+      reader.number(slurm, "slurm", "time_limit_min", settings.time_limit_min, 0, 1e7),
+      reader.number(slurm, "slurm", "cpus_per_task", settings.cpus_per_task, 1, 4096),
+      reader.number(slurm, "slurm", "evaluations_per_task", settings.evaluations_per_task, 1, 1e7),
+      reader.number(slurm, "slurm", "poll_s", settings.poll_s, 0.01, 3600),
+  };
+  for (Status& step : steps) {
+    if (!step) return step;
+  }
+  if (const toml::node* options = slurm.get("sbatch_options")) {
+    auto list = reader.strings(*options, "slurm.sbatch_options");
+    if (!list) return list.error();
+    settings.sbatch_options = std::move(*list);
+  }
+  return success();
+}
+
 }  // namespace
 
 Expected<RunConfig> parse_run_config(std::string_view text, std::string_view source_name) {
@@ -233,7 +258,7 @@ Expected<RunConfig> parse_run_config(std::string_view text, std::string_view sou
     return Error{fmt::format("{}:{}:{}: {}", source_name, where.line, where.column, error.description())};
   }
   const ConfigReader reader(source_name);
-  if (Status s = reader.only_known(root, "", {"ga", "stop", "genes", "trial", "evaluation", "results"}); !s) return s.error();
+  if (Status s = reader.only_known(root, "", {"ga", "stop", "genes", "trial", "evaluation", "results", "slurm"}); !s) return s.error();
 
   RunConfig config;
   config.evaluation.command = default_evaluation_command();
@@ -244,7 +269,8 @@ Expected<RunConfig> parse_run_config(std::string_view text, std::string_view sou
   };
   const Section sections[] = {{"ga", false, read_ga},       {"stop", false, read_stop},
                               {"genes", true, read_genes},   {"trial", true, read_trial},
-                              {"evaluation", false, read_evaluation}, {"results", false, read_results}};
+                              {"evaluation", false, read_evaluation}, {"results", false, read_results},
+                              {"slurm", false, read_slurm}};
   for (const Section& section : sections) {
     auto table = reader.section(root, section.name, section.required);
     if (!table) return table.error();

@@ -29,6 +29,14 @@ foreach(program gaitforge-server gaitforge-agent)
   endif()
 endforeach()
 
+# --executor slurm against a real one-node cluster (tools/slurm-cluster.sh), started per program.
+gaitforge_add_test(ga_slurm_tests
+  SOURCES slurm_test.cpp slurm_cluster.cpp
+  LIBS gaitforge_ga ga_test_support
+  LABELS slurm
+  TIMEOUT 120)
+add_dependencies(ga_slurm_tests ga_sphere_evaluator gaitforge-evolve gaitforge-slurm-worker)
+
 if(GAITFORGE_BENCHMARKS)
   add_executable(ga_bench ga_bench.cpp)
   target_link_libraries(ga_bench PRIVATE gaitforge_ga ga_test_support benchmark::benchmark)

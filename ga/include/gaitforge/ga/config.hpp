@@ -14,6 +14,7 @@
 #include "gaitforge/ga/expected.hpp"
 #include "gaitforge/ga/genome.hpp"
 #include "gaitforge/ga/paper_ga.hpp"
+#include "gaitforge/ga/slurm_settings.hpp"
 
 namespace gaitforge::ga {
 
@@ -42,6 +43,7 @@ struct RunConfig {
   toml::table trial;                      // [trial] as written, passed to every params file
   EvaluationSettings evaluation;
   std::vector<std::string> row_labels;    // [results] names of the rows of best.md
+  SlurmSettings slurm;                    // [slurm]: used by --executor slurm
 };
 
 // Overrides from the command line, kept in the run folder so --resume applies them again.
