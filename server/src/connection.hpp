@@ -41,6 +41,9 @@ class Connection : public std::enable_shared_from_this<Connection> {
   // is replaced (newest wins) and false is returned.
   bool send(std::string_view payload);
 
+  // A frame is waiting behind the one being written.
+  bool has_pending_frame() const { return !pending_.empty(); }
+
   // Drops the client: one log line (a warning unless `orderly`), socket closed.
   void close(std::string_view reason, bool orderly = false);
   bool open() const { return open_; }

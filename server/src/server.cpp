@@ -25,9 +25,10 @@ constexpr auto kCycle = std::chrono::milliseconds(20);
 // The loop wakes at least this often to check the limits, also when nothing happens.
 constexpr auto kTick = std::chrono::milliseconds(50);
 constexpr std::size_t kMaxClientsPerPort = 256;
-// Kernel send buffers: many percepts (< 16 KiB each), and several full monitor frames of 22 robots.
+// Kernel send buffers (the kernel doubles them): many percepts (< 16 KiB each), and a few full
+// monitor frames of 22 robots (about 150 KiB each).
 constexpr int kAgentSendBufferBytes = 64 * 1024;
-constexpr int kMonitorSendBufferBytes = 1024 * 1024;
+constexpr int kMonitorSendBufferBytes = 256 * 1024;
 
 std::string peer_label(std::string_view kind, int id, const tcp::socket& socket) {
   boost::system::error_code error;
@@ -52,7 +53,8 @@ struct Server::Impl {
   };
   struct MonitorClient {
     std::shared_ptr<Connection> connection;
-    bool needs_full = false;  // it missed a frame: resynchronise with a full one
+    bool needs_full = false;    // it missed a frame: resynchronise with a full one
+    bool pending_full = false;  // the frame waiting in its send queue is a full one
   };
 
   explicit Impl(const Settings& s) : settings(s), match(s) {}
@@ -152,6 +154,7 @@ void Server::Impl::broadcast_full_frame() {
   for (auto& monitor : monitors) {
     monitor.connection->send(frame);
     monitor.needs_full = false;
+    monitor.pending_full = monitor.connection->has_pending_frame();
   }
 }
 
@@ -256,6 +259,12 @@ void Server::Impl::send_monitor_frames() {
   }
   const std::string frame = match.delta_monitor_frame();
   for (auto& monitor : monitors) {
+    // A delta never replaces a full frame still waiting to go: it would not fit the tree.
+    if (monitor.pending_full && monitor.connection->has_pending_frame()) {
+      monitor.needs_full = true;
+      continue;
+    }
+    monitor.pending_full = false;
     if (!monitor.connection->send(frame)) monitor.needs_full = true;
   }
 }

@@ -1,5 +1,6 @@
 // The agent port over real TCP: handshakes, percepts, sync mode, two teams (PROTOCOL.md §3-§6).
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -79,7 +80,9 @@ TEST(ServerAgentPort, PerceptsEveryCycleSmallNeverRepeatedVisionEveryThird) {
     EXPECT_NE(frame, previous);
     const protocol::Percept p = parse(frame);
     ASSERT_TRUE(p.time_s.has_value());
-    if (i > 0) EXPECT_NEAR(*p.time_s - previous_time, 0.02, 1e-9);
+    if (i > 0) {
+      EXPECT_NEAR(*p.time_s - previous_time, 0.02, 1e-9);
+    }
     EXPECT_EQ(p.vision.has_value(), i % 3 == 0) << "percept " << i;
     // Wire format: predicates back to back, one space after the name, two decimals.
     EXPECT_EQ(frame.rfind("(time (now ", 0), 0u);
@@ -218,7 +221,9 @@ TEST(ServerAgentPort, RealTimeModeSendsPerceptsWithoutWaitingForSyn) {
   double previous = 0.0;
   for (int i = 0; i < 5; ++i) {
     const protocol::Percept p = parse(receive_percept(agent));
-    if (i > 0) EXPECT_NEAR(*p.time_s - previous, 0.02, 1e-9);  // one physics step per cycle
+    // Whole cycles of 0.02 s; a reader slower than 50 Hz may skip percepts (newest wins).
+    EXPECT_GT(*p.time_s, previous);
+    EXPECT_NEAR(std::remainder(*p.time_s, 0.02), 0.0, 1e-9);
     previous = *p.time_s;
   }
 }

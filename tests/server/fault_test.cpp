@@ -99,11 +99,13 @@ TEST(ServerFaults, AThousandConnectsAndDisconnectsLeaveNothingBehind) {
   RunningServer server(fault_settings());
   GoodAgent good(server.agent_port());
   ASSERT_TRUE(good.steps(3));
-  const long before_kib = resident_kib();
+  [[maybe_unused]] const long before_kib = resident_kib();
   for (int i = 0; i < 1000; ++i) {
     TcpClient churn(i % 2 == 0 ? server.agent_port() : server.monitor_port());
     if (i % 4 == 0) churn.send_frame("(scene rsg/agent/nao/nao.rsg)");
-    if (i % 10 == 0) ASSERT_TRUE(good.step());
+    if (i % 10 == 0) {
+      ASSERT_TRUE(good.step());
+    }
   }
   ASSERT_TRUE(good.steps(10));
   // The last closes may still be on their way; the good agent keeps the cycles going meanwhile.
@@ -132,7 +134,7 @@ TEST(ServerFaults, AClientThatNeverReadsIsDroppedAndSlowsNobody) {
   // Both stalled readers go once their send queue has not moved for the limit; the reader keeps
   // getting every percept meanwhile.
   int received = 0;
-  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  const auto deadline = std::chrono::steady_clock::now() + 40s;  // seconds normally; ASan is slower
   while (server.stats().dropped_clients.load() < 2 && std::chrono::steady_clock::now() < deadline) {
     if (reader.receive(1000ms)) ++received;
   }

@@ -103,7 +103,9 @@ TEST(ServerMonitorPort, TrainerCommandsMoveBallAndRobotAndSetThePlayMode) {
   monitor.client.send_frame("(ball (pos 3 -2 0.042))(agent (team Left)(unum 3)(move -5 1 0.4 -90))(playMode PlayOn)");
   for (int i = 0; i < 10; ++i) {
     ASSERT_TRUE(agent.step());
-    if (i % 2 == 1) ASSERT_TRUE(monitor.next());
+    if (i % 2 == 1) {
+      ASSERT_TRUE(monitor.next());
+    }
   }
   const auto ball = protocol::find_ball(monitor.scene);
   ASSERT_TRUE(ball.has_value());
@@ -129,7 +131,9 @@ TEST(ServerMonitorPort, BeamActsBeforeKickOffButNotInPlayOn) {
   ASSERT_TRUE(agent.step("(beam -4 2 0)"));
   for (int i = 0; i < 8; ++i) {
     ASSERT_TRUE(agent.step());
-    if (i % 2 == 1) ASSERT_TRUE(monitor.next());
+    if (i % 2 == 1) {
+      ASSERT_TRUE(monitor.next());
+    }
   }
   auto torso_xy = [&] {
     const auto robot = protocol::find_agent(monitor.scene, protocol::FieldSide::left, 1);
@@ -143,7 +147,9 @@ TEST(ServerMonitorPort, BeamActsBeforeKickOffButNotInPlayOn) {
   ASSERT_TRUE(agent.step("(beam -8 -3 0)"));
   for (int i = 0; i < 8; ++i) {
     ASSERT_TRUE(agent.step());
-    if (i % 2 == 1) ASSERT_TRUE(monitor.next());
+    if (i % 2 == 1) {
+      ASSERT_TRUE(monitor.next());
+    }
   }
   EXPECT_NEAR(torso_xy()[0], -4.0, 0.1);
   EXPECT_NEAR(torso_xy()[1], 2.0, 0.1);
