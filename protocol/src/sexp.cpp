@@ -100,21 +100,27 @@ Status parse_sexp(std::string_view frame, Document& doc, const SexpLimits& limit
     return *doc.error_;
   };
 
+  // The rest of an atom from a backslash on: it escapes the next byte if that is one of
+  // " ( ) ' \ and is literal otherwise.
+  const auto scan_escapes = [end](const char* at, bool& escaped) {
+    while (at < end && *at == '\\') {
+      const bool escape = at + 1 < end && is_escapable(at[1]);
+      escaped |= escape;
+      at += escape ? 2 : 1;
+      while (at < end && kPlainAtomByte[static_cast<unsigned char>(*at)]) ++at;
+    }
+    return at;
+  };
+
   const char* p = begin;
   while (p < end) {
-    if ((kPlainAtomByte[static_cast<unsigned char>(*p)] && *p != ';') || *p == '\\') {
-      // Atoms are most tokens: one table test per byte. A `;` inside an atom is part of it (at a
-      // token start it opens a comment); a backslash escapes the next byte if that is one of
-      // " ( ) ' \ and is literal otherwise.
+    if (kPlainAtomByte[static_cast<unsigned char>(*p)] && *p != ';') {
+      // Atoms are most tokens: one table test per byte. (A `;` inside an atom is part of it; at
+      // a token start it opens a comment.)
       const char* start = p;
+      do ++p; while (p < end && kPlainAtomByte[static_cast<unsigned char>(*p)]);
       bool escaped = false;
-      while (true) {
-        while (p < end && kPlainAtomByte[static_cast<unsigned char>(*p)]) ++p;
-        if (p == end || *p != '\\') break;
-        const bool escape = p + 1 < end && is_escapable(p[1]);
-        escaped |= escape;
-        p += escape ? 2 : 1;
-      }
+      p = scan_escapes(p, escaped);
       add(start, static_cast<std::size_t>(p - start), NodeKind::atom).escaped = escaped;
       continue;
     }
@@ -168,8 +174,14 @@ Status parse_sexp(std::string_view frame, Document& doc, const SexpLimits& limit
         ++p;
         break;
       }
+      case ByteClass::backslash: {  // an atom that starts with an escape
+        const char* start = p;
+        bool escaped = false;
+        p = scan_escapes(p, escaped);
+        add(start, static_cast<std::size_t>(p - start), NodeKind::atom).escaped = escaped;
+        break;
+      }
       case ByteClass::atom:
-      case ByteClass::backslash:
         break;  // handled above
       case ByteClass::nul:
         return finish(p, "NUL byte");
