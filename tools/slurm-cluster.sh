@@ -8,14 +8,16 @@ set -euo pipefail
 cmd=${1:?start|stop}; dir=${2:?DIR}
 
 stop() {
+  # All three at once: the folder is thrown away, so no daemon needs a tidy shutdown.
+  local pids=()
   for d in slurmd slurmctld munged; do
-    if [ -f "$dir/$d.pid" ]; then
-      pid=$(cat "$dir/$d.pid")
-      kill "$pid" 2>/dev/null || true
-      for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-      kill -9 "$pid" 2>/dev/null || true
-    fi
+    [ -f "$dir/$d.pid" ] && pids+=("$(cat "$dir/$d.pid")")
   done
+  if [ ${#pids[@]} -gt 0 ]; then
+    kill "${pids[@]}" 2>/dev/null || true
+    for _ in $(seq 30); do kill -0 "${pids[@]}" 2>/dev/null || break; sleep 0.1; done
+    kill -9 "${pids[@]}" 2>/dev/null || true
+  fi
   rm -rf "$dir"
 }
 
