@@ -31,7 +31,7 @@ endforeach()
 
 # --executor slurm against a real one-node cluster (tools/slurm-cluster.sh), started per program.
 gaitforge_add_test(ga_slurm_tests
-  SOURCES slurm_test.cpp slurm_cluster.cpp
+  SOURCES slurm_test.cpp slurm_cluster.cpp slurm_files_test.cpp
   LIBS gaitforge_ga ga_test_support
   LABELS slurm
   TIMEOUT 120)

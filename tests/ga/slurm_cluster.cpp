@@ -11,24 +11,13 @@
 namespace gaitforge::ga::test {
 namespace {
 
-std::string g_problem = "the cluster was not started";
-
+// Started by the first test that needs it, so the tests of plain files cost no cluster.
 class SlurmClusterEnvironment final : public ::testing::Environment {
  public:
-  void SetUp() override {
-    const std::string script = std::string(GAITFORGE_SOURCE_DIR) + "/tools/slurm-cluster.sh";
-    cluster_ = scratch_.path() / "cluster";
-    const ProgramRun start = run_program({"bash", script, "start", cluster_.string()}, scratch_.path(), 60);
-    const std::string marker = "export SLURM_CONF=";
-    const std::size_t at = start.output.find(marker);
-    if (!start.exit.success() || at == std::string::npos) {
-      g_problem = "tools/slurm-cluster.sh start failed (" + start.exit.describe() + "): " + start.output;
-      return;
-    }
-    std::string conf = start.output.substr(at + marker.size());
-    conf = conf.substr(0, conf.find('\n'));
-    ::setenv("SLURM_CONF", conf.c_str(), 1);
-    g_problem.clear();
+  const std::string& problem() {
+    if (!tried_) start();
+    tried_ = true;
+    return problem_;
   }
 
   void TearDown() override {
@@ -38,15 +27,33 @@ class SlurmClusterEnvironment final : public ::testing::Environment {
   }
 
  private:
+  void start() {
+    const std::string script = std::string(GAITFORGE_SOURCE_DIR) + "/tools/slurm-cluster.sh";
+    cluster_ = scratch_.path() / "cluster";
+    const ProgramRun started = run_program({"bash", script, "start", cluster_.string()}, scratch_.path(), 60);
+    const std::string marker = "export SLURM_CONF=";
+    const std::size_t at = started.output.find(marker);
+    if (!started.exit.success() || at == std::string::npos) {
+      problem_ = "tools/slurm-cluster.sh start failed (" + started.exit.describe() + "): " + started.output;
+      return;
+    }
+    std::string conf = started.output.substr(at + marker.size());
+    conf = conf.substr(0, conf.find('\n'));
+    ::setenv("SLURM_CONF", conf.c_str(), 1);
+  }
+
+  bool tried_ = false;
+  std::string problem_;
   TempDir scratch_;
   std::filesystem::path cluster_;
 };
 
-[[maybe_unused]] ::testing::Environment* const g_environment = ::testing::AddGlobalTestEnvironment(new SlurmClusterEnvironment);
+SlurmClusterEnvironment* const g_cluster =
+    static_cast<SlurmClusterEnvironment*>(::testing::AddGlobalTestEnvironment(new SlurmClusterEnvironment));
 
 }  // namespace
 
-const std::string& slurm_cluster_problem() { return g_problem; }
+const std::string& slurm_cluster_problem() { return g_cluster->problem(); }
 
 bool running_in_ci() {
   const char* ci = std::getenv("CI");

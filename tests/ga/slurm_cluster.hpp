@@ -1,6 +1,6 @@
-// The one-node Slurm cluster of the ga_slurm tests: started once per test program with
-// tools/slurm-cluster.sh in a temporary folder (SLURM_CONF set for everything the tests run),
-// stopped at the end. Where it cannot start, a test skips with the reason, or fails under CI=true.
+// The one-node Slurm cluster of the ga_slurm tests: started once per test program, by the first
+// test that asks, with tools/slurm-cluster.sh in a temporary folder (SLURM_CONF set for everything
+// the tests run), stopped at the end. Where it cannot start, a test skips with the reason, or fails under CI=true.
 #pragma once
 
 #include <string>
