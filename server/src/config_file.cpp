@@ -121,8 +121,9 @@ std::optional<std::string> apply_config_text(std::string_view text, const std::s
   }
   const auto sections = sections_of(settings);
   for (const auto& [section_name, section_node] : root) {
+    const std::string_view wanted_section = section_name.str();  // lambdas cannot capture bindings in C++20
     const auto section = std::find_if(sections.begin(), sections.end(),
-                                      [&](const Section& s) { return s.name == section_name.str(); });
+                                      [&](const Section& s) { return s.name == wanted_section; });
     if (section == sections.end()) {
       return fmt::format("{}: unknown section [{}]", where(source_name, section_node), section_name.str());
     }
@@ -131,8 +132,9 @@ std::optional<std::string> apply_config_text(std::string_view text, const std::s
       return fmt::format("{}: [{}] must be a table", where(source_name, section_node), section_name.str());
     }
     for (const auto& [key_name, value] : *table) {
+      const std::string_view wanted_key = key_name.str();
       const auto key = std::find_if(section->keys.begin(), section->keys.end(),
-                                    [&](const Key& k) { return k.name == key_name.str(); });
+                                    [&](const Key& k) { return k.name == wanted_key; });
       if (key == section->keys.end()) {
         return fmt::format("{}: [{}] {}: unknown key", where(source_name, value), section_name.str(),
                            key_name.str());
