@@ -30,9 +30,9 @@ free_port() {  # free_port LOW: a port in [LOW, LOW + 20000) that nothing listen
   return 1
 }
 
-wait_for() {  # wait_for SECONDS COMMAND...
-  local t=$1; shift
-  for _ in $(seq $((t * 10))); do "$@" >/dev/null 2>&1 && return 0; sleep 0.1; done
+wait_for() {  # wait_for SECONDS COMMAND...: until COMMAND succeeds or SECONDS have passed
+  local end=$((SECONDS + $1)); shift
+  while [ $SECONDS -lt $end ]; do timeout 5 "$@" >/dev/null 2>&1 && return 0; sleep 0.1; done
   return 1
 }
 
@@ -41,7 +41,7 @@ start() {
     command -v "$b" >/dev/null || { echo "slurm-cluster: $b not installed (apt-get install slurm-wlm munge)" >&2; exit 2; }
   done
   # A start that fails half-way stops what it started.
-  trap 'tail -5 "$dir"/log/*.log >&2 2>/dev/null || true; stop' EXIT
+  trap 'for f in "$dir"/log/*.log; do echo "== $f"; tail -5 "$f"; done >&2 || true; stop' EXIT
   mkdir -p "$dir"/{munge,state,spool,log}
   chmod 0755 "$dir" "$dir/munge"
   dd if=/dev/urandom of="$dir/munge/munge.key" bs=1024 count=1 status=none
@@ -98,7 +98,8 @@ CONF
 }
 
 case $cmd in
-  start) start ;;
+  # A loaded machine can miss the first start (a daemon slow to register): one more try, new ports.
+  start) (start) || { echo "slurm-cluster: trying once more" >&2; start; } ;;
   stop) stop ;;
   *) echo "usage: $0 start|stop DIR" >&2; exit 2 ;;
 esac

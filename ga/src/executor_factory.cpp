@@ -11,7 +11,11 @@ Expected<std::unique_ptr<Executor>> make_executor(const ExecutorChoice& choice, 
                                                   const std::filesystem::path& bindir, std::function<bool()> stop_requested,
                                                   std::function<void(const std::string&)> tell) {
   const LocalExecutorSettings policy{choice.workers, config.evaluation.timeout_s, config.evaluation.retries};
-  if (choice.name == "local") return std::unique_ptr<Executor>(std::make_unique<LocalExecutor>(policy, std::move(stop_requested)));
+  if (choice.name == "local") {
+    // A run resumed here after Slurm: jobs a killed coordinator left must not keep writing into it.
+    cancel_jobs_left_in(folder.root, tell);
+    return std::unique_ptr<Executor>(std::make_unique<LocalExecutor>(policy, std::move(stop_requested)));
+  }
   if (choice.name == "slurm") {
     auto slurm = SlurmExecutor::create(config.slurm, policy, folder.root, bindir, std::move(stop_requested), std::move(tell));
     if (!slurm) return Error{"--executor slurm: " + slurm.error().message};

@@ -45,7 +45,30 @@ std::vector<std::string> read_job_list(const std::filesystem::path& file) {
   return jobs;
 }
 
+// scancel, then squeue until none of `jobs` holds a node any more.
+void cancel_and_wait(const SlurmQueue& queue, const std::vector<std::string>& jobs, const std::function<void(const std::string&)>& tell) {
+  if (jobs.empty()) return;
+  (void)queue.cancel(jobs);
+  const auto deadline = Clock::now() + kCancelWait;
+  while (Clock::now() < deadline) {
+    auto tasks = queue.tasks(jobs);
+    if (!tasks) {
+      tell("slurm: cannot tell whether jobs " + fmt::format("{}", fmt::join(jobs, ",")) + " are gone: " + tasks.error().message);
+      return;
+    }
+    if (std::none_of(tasks->begin(), tasks->end(), [](const ArrayTaskState& t) { return slurm_state_active(t.state); })) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  tell(fmt::format("slurm: jobs {} still in the queue {} s after scancel", fmt::join(jobs, ","), kCancelWait.count()));
+}
+
 }  // namespace
+
+void cancel_jobs_left_in(const std::filesystem::path& run_root, const std::function<void(const std::string&)>& tell) {
+  const std::filesystem::path folder = run_root / "slurm";
+  const std::vector<std::string> jobs = read_job_list(folder / "jobs.txt");
+  if (!jobs.empty()) cancel_and_wait(SlurmQueue(folder / "commands.log"), jobs, tell);
+}
 
 struct SlurmExecutor::Submission {
   std::string job;
@@ -87,9 +110,7 @@ Expected<std::unique_ptr<SlurmExecutor>> SlurmExecutor::create(SlurmSettings set
                                            std::filesystem::perms::others_exec,
                                error);
 
-  // A coordinator killed with -9 cannot cancel its jobs; this one does, so two never write one folder.
-  const std::vector<std::string> left = read_job_list(executor->folder_ / "jobs.txt");
-  executor->cancel_and_wait(left);
+  cancel_jobs_left_in(executor->run_root_, executor->tell_);
 
   for (const auto& entry : std::filesystem::directory_iterator(executor->folder_, error)) {
     const std::string name = entry.path().filename().string();
@@ -158,18 +179,6 @@ Expected<SlurmExecutor::Submission> SlurmExecutor::submit(std::span<const Evalua
   return submission;
 }
 
-void SlurmExecutor::cancel_and_wait(const std::vector<std::string>& jobs) const {
-  if (jobs.empty()) return;
-  (void)queue_.cancel(jobs);
-  const auto deadline = Clock::now() + kCancelWait;
-  while (Clock::now() < deadline) {
-    auto tasks = queue_.tasks(jobs);
-    if (tasks && std::none_of(tasks->begin(), tasks->end(), [](const ArrayTaskState& t) { return slurm_state_active(t.state); })) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  tell_(fmt::format("slurm: jobs {} still in the queue {} s after scancel", fmt::join(jobs, ","), kCancelWait.count()));
-}
-
 bool SlurmExecutor::run(std::span<const EvaluationTask> tasks, const DoneFn& done) {
   std::vector<bool> reported(tasks.size(), false);
   std::vector<int> losses(tasks.size(), 0);
@@ -234,7 +243,7 @@ bool SlurmExecutor::run(std::span<const EvaluationTask> tasks, const DoneFn& don
   const auto poll = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(settings_.poll_s));
   while (unreported > 0) {
     if (stop_requested_()) {
-      cancel_and_wait(jobs_);
+      cancel_and_wait(queue_, jobs_, tell_);
       collect();  // what finished before the cancel is kept
       return false;
     }

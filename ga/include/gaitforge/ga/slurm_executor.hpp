@@ -15,10 +15,15 @@
 
 namespace gaitforge::ga {
 
+// Cancels the jobs a coordinator of this run folder submitted (RUN_DIR/slurm/jobs.txt) that are
+// still queued or running, and waits until they are gone: a coordinator killed with -9 cannot,
+// and two must never write one folder. Nothing to do for a run that never used Slurm.
+void cancel_jobs_left_in(const std::filesystem::path& run_root, const std::function<void(const std::string&)>& tell);
+
 class SlurmExecutor final : public Executor {
  public:
-  // Checks the settings with `sbatch --test-only` and cancels jobs a killed coordinator of the
-  // same run folder left queued.
+  // Cancels what an earlier coordinator left (cancel_jobs_left_in), then checks the settings
+  // with `sbatch --test-only`.
   static Expected<std::unique_ptr<SlurmExecutor>> create(SlurmSettings settings, LocalExecutorSettings policy,
                                                          std::filesystem::path run_root, std::filesystem::path bindir,
                                                          std::function<bool()> stop_requested,
@@ -31,7 +36,6 @@ class SlurmExecutor final : public Executor {
                 std::function<bool()> stop_requested, std::function<void(const std::string&)> tell);
   std::vector<std::string> sbatch_arguments(std::size_t array_tasks, const std::filesystem::path& output) const;
   Expected<Submission> submit(std::span<const EvaluationTask> tasks, const std::vector<std::size_t>& which);
-  void cancel_and_wait(const std::vector<std::string>& jobs) const;
 
   SlurmSettings settings_;
   LocalExecutorSettings policy_;
