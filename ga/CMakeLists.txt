@@ -11,6 +11,7 @@ add_library(gaitforge_ga
   src/local_executor.cpp
   src/number_text.cpp
   src/operators.cpp
+  src/pagmo_algorithm.cpp
   src/paper_ga.cpp
   src/params_file.cpp
   src/process.cpp
@@ -25,7 +26,7 @@ add_library(gaitforge_ga
   src/stop_signal.cpp
   src/trial_runner.cpp)
 target_include_directories(gaitforge_ga PUBLIC include)
-target_link_libraries(gaitforge_ga PUBLIC tomlplusplus::tomlplusplus PRIVATE fmt::fmt)
+target_link_libraries(gaitforge_ga PUBLIC tomlplusplus::tomlplusplus PRIVATE fmt::fmt Pagmo::pagmo)
 
 add_executable(gaitforge-evolve app/evolve_main.cpp)
 target_link_libraries(gaitforge-evolve PRIVATE gaitforge_ga CLI11::CLI11 fmt::fmt)

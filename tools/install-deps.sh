@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config ninja-build
   clang libclang-rt-dev           # libFuzzer and the sanitizer runtime
   libode-dev libeigen3-dev libboost-dev
-  libcli11-dev libtomlplusplus-dev libspdlog-dev libfmt-dev
+  libcli11-dev libtomlplusplus-dev libspdlog-dev libfmt-dev libpagmo-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib
   slurm-wlm munge                 # the Slurm executor's tests start a one-node cluster

@@ -64,9 +64,11 @@ int main(int argc, char** argv) {
   auto* population = app.add_option("--population", options.overrides.population, "population size");
   auto* generations = app.add_option("--generations", options.overrides.generations, "generations to run (the initial one included)");
   auto* trial = app.add_option("--trial", options.overrides.trial_length_s, "trial length_s in seconds");
+  auto* algorithm_flag = app.add_option("--algorithm", options.overrides.algorithm, "optimiser ([ga] algorithm)")
+                             ->check(CLI::IsMember({"paper-ga", "cmaes", "xnes", "pso", "de"}));
   config->needs(out);
   out->needs(config);
-  resume->excludes(config)->excludes(out)->excludes(seed)->excludes(population)->excludes(generations)->excludes(trial);
+  resume->excludes(config)->excludes(out)->excludes(seed)->excludes(population)->excludes(generations)->excludes(trial)->excludes(algorithm_flag);
   CLI11_PARSE(app, argc, argv);
   if (options.resume.empty() && options.config.empty()) return fail("give --config FILE --out RUN_DIR, or --resume RUN_DIR");
 
@@ -94,7 +96,8 @@ int main(int argc, char** argv) {
   }
   const RunConfig& cfg = *run_config;
   const GenerationPlan plan = plan_generation(cfg.ga.population, cfg.ga.elite_count, cfg.ga.crossover_fraction);
-  if (plan.elites < cfg.ga.elite_count) {
+  const bool paper_ga = cfg.algorithm == "paper-ga";
+  if (paper_ga && plan.elites < cfg.ga.elite_count) {
     std::fprintf(stderr, "gaitforge-evolve: warning: elite_count %zu needs a larger population; using %zu elites\n",
                  cfg.ga.elite_count, plan.elites);
   }
@@ -109,10 +112,11 @@ int main(int argc, char** argv) {
   auto executor = make_executor(choice, cfg, folder, own_executable_dir(), stop_requested,
                                 [&progress](const std::string& line) { progress.message(line); });
   if (!executor) return fail(executor.error().message);
-  progress.message(fmt::format("{} {}: {} genes, population {} ({} elites, {} crossover, {} mutation), {} generations, "
-                               "seed {}, {}",
-                               resuming ? "resuming" : "run", folder.root.string(), cfg.genes.size(), cfg.ga.population,
-                               plan.elites, plan.crossover, plan.mutation, cfg.stop.generations, cfg.seed,
+  const std::string operators =
+      paper_ga ? fmt::format(" ({} elites, {} crossover, {} mutation)", plan.elites, plan.crossover, plan.mutation) : "";
+  progress.message(fmt::format("{} {}: {}, {} genes, population {}{}, {} generations, seed {}, {}",
+                               resuming ? "resuming" : "run", folder.root.string(), cfg.algorithm, cfg.genes.size(),
+                               cfg.ga.population, operators, cfg.stop.generations, cfg.seed,
                                describe_executor(choice, cfg)));
 
   const CoordinatorContext context{cfg, folder, **algorithm, **executor, progress, stop_requested, own_executable_dir()};

@@ -109,7 +109,7 @@ Status read_ga(const ConfigReader& reader, const toml::table& ga, RunConfig& con
   std::string ignored;
   std::string scaling = "rank";
   Status steps[] = {
-      reader.choice(ga, "ga", "algorithm", {"paper-ga"}, config.algorithm),
+      reader.choice(ga, "ga", "algorithm", {"paper-ga", "cmaes", "xnes", "pso", "de"}, config.algorithm),
       reader.number(ga, "ga", "seed", config.seed, 0, 9.0e15),
       reader.number(ga, "ga", "population", config.ga.population, 2, 1e7),
       reader.number(ga, "ga", "elite_count", config.ga.elite_count, 0, 1e7),
@@ -303,6 +303,7 @@ Status apply_overrides(RunConfig& config, const RunOverrides& overrides) {
     config.trial.insert_or_assign("length_s", *overrides.trial_length_s);
   }
   if (overrides.seed) config.seed = *overrides.seed;
+  if (overrides.algorithm) config.algorithm = *overrides.algorithm;
   return success();
 }
 
@@ -312,6 +313,7 @@ std::string overrides_to_toml(const RunOverrides& overrides) {
   if (overrides.generations) table.insert("generations", static_cast<std::int64_t>(*overrides.generations));
   if (overrides.trial_length_s) table.insert("trial_length_s", *overrides.trial_length_s);
   if (overrides.seed) table.insert("seed", static_cast<std::int64_t>(*overrides.seed));
+  if (overrides.algorithm) table.insert("algorithm", *overrides.algorithm);
   std::ostringstream text;
   text << "# Command-line overrides of config.toml; --resume applies them again.\n" << table << "\n";
   return text.str();
@@ -330,6 +332,7 @@ Expected<RunOverrides> load_overrides(const std::filesystem::path& file) {
   if (auto v = table["generations"].value<std::int64_t>()) overrides.generations = static_cast<std::size_t>(*v);
   if (auto v = table["trial_length_s"].value<double>()) overrides.trial_length_s = *v;
   if (auto v = table["seed"].value<std::int64_t>()) overrides.seed = static_cast<std::uint64_t>(*v);
+  if (auto v = table["algorithm"].value<std::string>()) overrides.algorithm = *v;
   return overrides;
 }
 

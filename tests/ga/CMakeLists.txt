@@ -22,6 +22,13 @@ gaitforge_add_test(ga_program_tests
   LIBS gaitforge_ga ga_test_support
   TIMEOUT 120)
 add_dependencies(ga_program_tests ga_sphere_evaluator gaitforge-evolve gaitforge-trial)
+
+# The pagmo2 optimisers through the file loop: improvement, reproducibility, kill -9 and resume.
+gaitforge_add_test(ga_pagmo_tests
+  SOURCES pagmo_test.cpp
+  LIBS gaitforge_ga ga_test_support
+  TIMEOUT 300)
+add_dependencies(ga_pagmo_tests ga_sphere_evaluator gaitforge-evolve)
 # The short real run needs the in-repo server and agent; it skips only where they are not built.
 foreach(program gaitforge-server gaitforge-agent)
   if(TARGET ${program})

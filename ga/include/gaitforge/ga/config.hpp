@@ -52,6 +52,7 @@ struct RunOverrides {
   std::optional<std::size_t> generations;
   std::optional<double> trial_length_s;
   std::optional<std::uint64_t> seed;
+  std::optional<std::string> algorithm;
 };
 
 Expected<RunConfig> parse_run_config(std::string_view text, std::string_view source_name);
