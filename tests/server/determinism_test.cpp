@@ -16,10 +16,14 @@ std::vector<std::string> run_trial(std::uint64_t seed) {
   Settings settings = test_settings();
   settings.seed = seed;
   RunningServer server(settings);
+  std::vector<std::string> stream;
+  // The monitor's first full frame comes before the agent connects, so both runs see one order.
   TcpClient monitor(server.monitor_port());
+  auto first_monitor_frame = monitor.receive();
+  if (!first_monitor_frame) ADD_FAILURE() << "no full frame on monitor connect";
+  else stream.push_back(*first_monitor_frame);
   TcpClient agent(server.agent_port());
   agent.send_frame("(scene rsg/agent/nao/nao_hetero.rsg 0)(syn)");
-  std::vector<std::string> stream;
   for (int i = 0; i < 120; ++i) {
     auto percept = agent.receive();
     if (!percept) break;
