@@ -72,6 +72,7 @@ World::State::~State() {
   for (dSpaceID g : goal_spaces) dSpaceDestroy(g);
   if (space) dSpaceDestroy(space);
   if (world) dWorldDestroy(world);  // destroys the remaining bodies and joints
+  if (threading) dThreadingFreeImplementation(threading);
 }
 
 World::World(const WorldConfig& config) {
@@ -81,6 +82,10 @@ World::World(const WorldConfig& config) {
   s.config = config;
   s.rng.seed(config.seed);
   s.world = dWorldCreate();
+  // Without one of its own a world steps on ODE's process-wide job list, which two worlds
+  // stepping on two threads at once corrupt.
+  s.threading = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(s.world, dThreadingImplementationGetFunctions(s.threading), s.threading);
   dWorldSetGravity(s.world, 0, 0, -kGravityM_s2);
   dWorldSetCFM(s.world, kWorldCfm);
   dWorldSetAutoDisableFlag(s.world, 1);  // ODE's default thresholds

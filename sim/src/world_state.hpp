@@ -82,6 +82,7 @@ struct World::State {
   WorldConfig config;
   std::mt19937_64 rng;
   dWorldID world = nullptr;
+  dThreadingImplementationID threading = nullptr;  // this world's own, see World::World
   dSpaceID space = nullptr;
   dJointGroupID contacts = nullptr;
   std::vector<dGeomID> static_geoms;  // ground, walls, goal boxes
