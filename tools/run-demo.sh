@@ -2,7 +2,7 @@
 # The main job, from nothing: install, build, then a short evolution of the paper's 19-gene walk
 # on the in-repo server (gaitforge-evolve -> gaitforge-trial -> gaitforge-server + gaitforge-agent).
 # It prints one line per generation, then the best gait as a Table-1-style table with its speed.
-# Settings: POPULATION (30), GENERATIONS (10), TRIAL_S (5), WORKERS (2), SEED (1), OUT.
+# Settings: POPULATION (40), GENERATIONS (20), TRIAL_S (5), WORKERS (2), SEED (1), OUT.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -12,7 +12,7 @@ cmake --build build -j"${JOBS:-2}" --target gaitforge-evolve gaitforge-trial gai
 
 out=${OUT:-runs/demo-$(date +%Y%m%d-%H%M%S)}
 build/bin/gaitforge-evolve --config configs/ga/paper.toml --out "$out" \
-  --population "${POPULATION:-30}" --generations "${GENERATIONS:-10}" --trial "${TRIAL_S:-5}" \
+  --population "${POPULATION:-40}" --generations "${GENERATIONS:-20}" --trial "${TRIAL_S:-5}" \
   --workers "${WORKERS:-2}" --seed "${SEED:-1}"
 
 /usr/bin/python3 tools/plot_fitness.py "$out" >/dev/null && echo "fitness plot: $out/fitness.png"
