@@ -133,6 +133,11 @@ bool finite(const Placement& where) {
   return where.torso_position_m.allFinite() && std::isfinite(where.yaw_deg);
 }
 
+void stop(dBodyID body) {
+  dBodySetLinearVel(body, 0, 0, 0);
+  dBodySetAngularVel(body, 0, 0, 0);
+}
+
 const Hinge* hinge_of(const World& world, RobotId robot, nao::JointId joint) {
   const Hinge& h = robot_ref(world.state(), robot).hinges[static_cast<std::size_t>(nao::index(joint))];
   return h.joint ? &h : nullptr;
@@ -198,8 +203,21 @@ bool place_robot(World& world, RobotId robot, const Placement& where) {
     const Eigen::Matrix3d rot = turn * rotation_of(p.body);
     dBodySetPosition(p.body, pos.x(), pos.y(), pos.z());
     set_rotation(p.body, rot);
-    dBodySetLinearVel(p.body, 0, 0, 0);
-    dBodySetAngularVel(p.body, 0, 0, 0);
+    stop(p.body);
+  }
+  return true;
+}
+
+bool move_robot(World& world, RobotId robot, const Eigen::Vector3d& torso_position_m) {
+  if (!torso_position_m.allFinite()) return false;
+  Robot& r = robot_ref(world.state(), robot);
+  const Eigen::Vector3d torso_pos = to_eigen(dBodyGetPosition(r.parts.front().body));
+  // SoccerBase::MoveAgent: positions only. The rotations are not rewritten, since ODE's setter
+  // re-orthogonalises the matrix and recomputes the quaternion the integrator steps with.
+  for (auto& p : r.parts) {
+    const Eigen::Vector3d pos = torso_position_m + (to_eigen(dBodyGetPosition(p.body)) - torso_pos);
+    dBodySetPosition(p.body, pos.x(), pos.y(), pos.z());
+    stop(p.body);
   }
   return true;
 }

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "gaitforge/sim/sim.hpp"
+#include "world_state.hpp"
 
 namespace gaitforge::sim {
 namespace {
@@ -154,6 +155,75 @@ TEST(SimEffector, PlacementKeepsThePoseAndStopsTheRobot) {
   EXPECT_LT(t.torso_velocity_m_s.norm(), 1e-12);
   EXPECT_NEAR(read_sensors(world, id).angle_deg[static_cast<std::size_t>(nao::index(J::l_shoulder_pitch))],
               shoulder, 1e-9);
+}
+
+// A robot fallen on the ground, still sliding: tilted, turned, its joints bent.
+RobotId fallen_robot(World& world) {
+  const RobotId id = *add_robot(world, 0, {{0.5, 0.2, 0.4}, 30});
+  for (J j : {J::l_ankle_pitch, J::r_ankle_pitch}) set_joint_velocity(world, id, j, 1.5);
+  set_joint_velocity(world, id, J::l_shoulder_pitch, -2);
+  for (int k = 0; k < 150; ++k) step(world);
+  return id;
+}
+
+TEST(SimEffector, MovingAFallenRobotKeepsEveryRotationAndRelativePose) {
+  World world;
+  const RobotId id = fallen_robot(world);
+  std::vector<Transform> before, after;
+  body_transforms(world, id, before);
+  ASSERT_GT(std::acos(before.front().rotation(2, 2)), 0.5);  // really tilted
+  const auto angles = read_sensors(world, id).angle_deg;
+  const Eigen::Vector3d target(-4, 2.5, 1.2);
+  ASSERT_TRUE(move_robot(world, id, target));
+  body_transforms(world, id, after);
+  EXPECT_EQ(after.front().position_m, target);
+  for (std::size_t b = 0; b < before.size(); ++b) {
+    EXPECT_EQ(after[b].rotation, before[b].rotation) << "body " << b;
+    const Eigen::Vector3d was = before[b].position_m - before.front().position_m;
+    const Eigen::Vector3d is = after[b].position_m - after.front().position_m;
+    EXPECT_LT((is - was).norm(), 1e-12) << "body " << b;
+  }
+  const auto moved_angles = read_sensors(world, id).angle_deg;
+  for (std::size_t j = 0; j < angles.size(); ++j) EXPECT_NEAR(moved_angles[j], angles[j], 1e-9);
+  for (const auto& p : robot_ref(world.state(), id).parts) {
+    EXPECT_EQ(to_eigen(dBodyGetLinearVel(p.body)), Eigen::Vector3d::Zero());
+    EXPECT_EQ(to_eigen(dBodyGetAngularVel(p.body)), Eigen::Vector3d::Zero());
+  }
+  // Put in the air, it falls with the same rotation it had on the ground.
+  for (int k = 0; k < 5; ++k) step(world);
+  EXPECT_LT(robot_truth(world, id).torso.position_m.z(), target.z());
+}
+
+TEST(SimEffector, MovingLeavesOtherRobotsAndRefusesNonFinitePositions) {
+  World world;
+  const RobotId id = fallen_robot(world);
+  const RobotId other = *add_robot(world, 0, {{3, 3, 0.4}, 0});
+  std::vector<Transform> before, after, other_before, other_after;
+  body_transforms(world, id, before);
+  body_transforms(world, other, other_before);
+  const double nan = std::nan("");
+  EXPECT_FALSE(move_robot(world, id, {nan, 0, 0.4}));
+  EXPECT_FALSE(move_robot(world, id, {0, std::numeric_limits<double>::infinity(), 0.4}));
+  body_transforms(world, id, after);
+  for (std::size_t b = 0; b < before.size(); ++b) EXPECT_EQ(after[b].position_m, before[b].position_m);
+  ASSERT_TRUE(move_robot(world, id, {1, 1, 0.3}));
+  body_transforms(world, other, other_after);
+  for (std::size_t b = 0; b < other_before.size(); ++b) {
+    EXPECT_EQ(other_after[b].position_m, other_before[b].position_m);
+    EXPECT_EQ(other_after[b].rotation, other_before[b].rotation);
+  }
+}
+
+TEST(SimEffector, MovingASleepingRobotLeavesItAsleep) {
+  // SoccerBase::MoveAgent sets positions and velocities only, like beam.
+  World world;
+  const RobotId id = *add_robot(world, 0, {{0, 0, 0.386}, 0});
+  for (int k = 0; k < 100; ++k) step(world);
+  ASSERT_TRUE(robot_truth(world, id).asleep);
+  ASSERT_TRUE(move_robot(world, id, {1, 0, 0.5}));
+  EXPECT_TRUE(robot_truth(world, id).asleep);
+  for (int k = 0; k < 10; ++k) step(world);
+  EXPECT_NEAR(robot_truth(world, id).torso.position_m.z(), 0.5, 1e-12);
 }
 
 }  // namespace

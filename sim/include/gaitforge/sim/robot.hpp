@@ -51,6 +51,13 @@ int robot_type(const World& world, RobotId robot);
 // command or a contact wakes it. A non-finite position or yaw changes nothing and returns false.
 bool place_robot(World& world, RobotId robot, const Placement& where);
 
+// Moves the robot as the referee's repositioning and the trainer's agent pos do: every body is
+// translated by one vector that takes the torso centre to `torso_position_m`; every body keeps its
+// rotation (tilt and heading) bit for bit, so the joint angles stay; all linear and angular
+// velocities become zero. Acts at once. Like place_robot it does not wake sleeping bodies. A
+// non-finite position changes nothing and returns false.
+bool move_robot(World& world, RobotId robot, const Eigen::Vector3d& torso_position_m);
+
 // The hinge effector (PROTOCOL.md §5.3): `velocity_rad_s` is the joint motor's target velocity.
 // - clamped to +-nao::max_speed_rad_s(joint, type), written as SimSpark writes it, so +inf gives
 //   +max and NaN gives -max;
