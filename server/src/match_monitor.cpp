@@ -6,7 +6,7 @@ namespace gaitforge::server {
 
 std::vector<protocol::SceneNode> Match::scene_nodes() const {
   std::vector<protocol::SceneNode> nodes = static_nodes_;
-  nodes.push_back(ball_node(sim::ball(world_).position_m, settings_.field));
+  nodes.push_back(ball_node(sim::ball(world_), settings_.field));
   std::vector<sim::Transform> bodies;
   for (const auto& agent : agents_) {
     AgentScene scene;
@@ -66,6 +66,8 @@ protocol::MonitorGameState Match::monitor_state(bool full) {
   changed(sent_.play_mode, play_mode_index(game_.play_mode()), state.play_mode);
   state.fouls = std::move(new_fouls_);
   new_fouls_.clear();
+  state.pass_mode_score_wait_left_s = game_.pass_mode_score_wait_s(TeamSide::left);
+  state.pass_mode_score_wait_right_s = game_.pass_mode_score_wait_s(TeamSide::right);
   return state;
 }
 

@@ -220,9 +220,9 @@ std::vector<SceneNode> static_scene_nodes(const FieldSettings& field) {
   return nodes;
 }
 
-SceneNode ball_node(const Eigen::Vector3d& position_m, const FieldSettings& field) {
+SceneNode ball_node(const sim::BallState& ball, const FieldSettings& field) {
   const double r = field.ball_radius_m;
-  return transform(translation(position_m.x(), position_m.y(), position_m.z()),
+  return transform(body_matrix({ball.position_m, ball.rotation}),
                    {static_mesh("models/soccerball.obj", {r, r, r}, {"soccerball_rcs-soccerball.png"})});
 }
 

@@ -10,6 +10,7 @@
 
 #include "gaitforge/protocol/monitor.hpp"
 #include "gaitforge/server/settings.hpp"
+#include "gaitforge/sim/ball.hpp"
 #include "gaitforge/sim/ground_truth.hpp"
 
 namespace gaitforge::server {
@@ -26,8 +27,9 @@ struct AgentScene {
 // The static part of the scene for a field (built once).
 std::vector<protocol::SceneNode> static_scene_nodes(const FieldSettings& field);
 
-// The ball's node at `position_m` (the ball's orientation is not tracked: identity).
-protocol::SceneNode ball_node(const Eigen::Vector3d& position_m, const FieldSettings& field);
+// The ball's node: its transform is the ball body's pose (rotation and position), as the
+// recorded stream writes every body's.
+protocol::SceneNode ball_node(const sim::BallState& ball, const FieldSettings& field);
 
 protocol::SceneNode agent_node(const AgentScene& agent);
 

@@ -6,7 +6,7 @@ namespace gaitforge::sim {
 
 BallState ball(const World& world) {
   const dBodyID b = world.state().ball_body;
-  return {to_eigen(dBodyGetPosition(b)), to_eigen(dBodyGetLinearVel(b)),
+  return {to_eigen(dBodyGetPosition(b)), rotation_of(b), to_eigen(dBodyGetLinearVel(b)),
           to_eigen(dBodyGetAngularVel(b))};
 }
 

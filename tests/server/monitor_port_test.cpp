@@ -2,6 +2,11 @@
 // (PROTOCOL.md §8).
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <string>
+
+#include <Eigen/Geometry>
+
 #include "gaitforge/protocol/monitor.hpp"
 #include "gaitforge/protocol/percept.hpp"
 #include "tcp_client.hpp"
@@ -153,6 +158,55 @@ TEST(ServerMonitorPort, BeamActsBeforeKickOffButNotInPlayOn) {
   }
   EXPECT_NEAR(torso_xy()[0], -4.0, 0.1);
   EXPECT_NEAR(torso_xy()[1], 2.0, 0.1);
+}
+
+// The rotation part of a node's world transform (column-major 4x4).
+Eigen::Matrix3d rotation_of(const protocol::Matrix4& m) {
+  Eigen::Matrix3d r;
+  for (int col = 0; col < 3; ++col) {
+    for (int row = 0; row < 3; ++row) r(row, col) = m[static_cast<std::size_t>(col * 4 + row)];
+  }
+  return r;
+}
+
+Eigen::Matrix3d ball_rotation(const protocol::MonitorScene& scene) {
+  const auto ball = protocol::find_ball(scene);
+  EXPECT_TRUE(ball.has_value());
+  return ball ? rotation_of(scene.nodes()[*ball].world) : Eigen::Matrix3d::Zero();
+}
+
+TEST(ServerMonitorPort, TheBallNodeShowsTheBallsRotation) {
+  // monitor.txt frame 1: the real server's ball at rest, its rotation written in the SLT.
+  std::ifstream in(std::string(GAITFORGE_FIXTURES_DIR) + "/monitor.txt");
+  std::string first_line;
+  ASSERT_TRUE(std::getline(in, first_line));
+  auto recorded_frame = protocol::parse_monitor_frame(first_line);
+  ASSERT_TRUE(recorded_frame.ok());
+  protocol::MonitorScene recorded;
+  ASSERT_TRUE(recorded.apply(*recorded_frame).ok());
+
+  RunningServer server(test_settings());
+  Monitor monitor(server.monitor_port());
+  ASSERT_TRUE(monitor.next());
+  EXPECT_EQ(ball_rotation(monitor.scene), ball_rotation(recorded));
+
+  SyncedAgent agent(server.agent_port(), "(init (unum 2)(teamname Reds))");
+  for (int i = 0; i < 4; ++i) ASSERT_TRUE(agent.step());
+  monitor.client.send_frame("(ball (pos 0 2 0.042)(vel 0.2 0 0))(playMode PlayOn)");
+  for (int i = 0; i < 20; ++i) {
+    ASSERT_TRUE(agent.step());
+    if (i % 2 == 1) {
+      ASSERT_TRUE(monitor.next());
+    }
+  }
+  // Rolling along +x (about 0.08 m) the ball turns about +y by about the distance over the radius.
+  const Eigen::Matrix3d r = ball_rotation(monitor.scene);
+  const Eigen::AngleAxisd turn(r);
+  const double rolled_m = protocol::translation(monitor.scene.nodes()[*protocol::find_ball(monitor.scene)].world)[0];
+  ASSERT_GT(rolled_m, 0.02);
+  EXPECT_NEAR(turn.axis().y(), 1.0, 0.01);
+  EXPECT_NEAR(turn.angle(), rolled_m / 0.042, 0.1 * rolled_m / 0.042);
+  EXPECT_LT((r * r.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-4);  // 6 digits written
 }
 
 TEST(ServerMonitorPort, KillRemovesTheRobotAndKillsimStopsTheServer) {

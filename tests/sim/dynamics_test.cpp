@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "gaitforge/sim/sim.hpp"
 
 namespace gaitforge::sim {
@@ -61,6 +63,24 @@ TEST(SimDynamics, BallRollsAndSlows) {
   EXPECT_GT(b.position_m.x(), 0.3);
   EXPECT_LT(b.velocity_m_s.x(), 1.0);
   EXPECT_GT(b.velocity_m_s.x(), 0);
+}
+
+TEST(SimDynamics, ARollingBallTurnsAboutTheAxisItRollsOnAndSetBallKeepsTheTurn) {
+  World world;
+  EXPECT_EQ(ball(world).rotation, Eigen::Matrix3d::Identity());
+  set_ball(world, {0, 0, 0.042}, {0.5, 0, 0});
+  for (int k = 0; k < 10; ++k) step(world);
+  const auto b = ball(world);
+  // Rolling along +x turns the ball about +y by the distance over the radius (what slips at
+  // first is small).
+  const Eigen::AngleAxisd turn(b.rotation);
+  EXPECT_GT(turn.axis().y() * turn.angle(), 0.9 * b.position_m.x() / 0.042);
+  EXPECT_LT(turn.axis().y() * turn.angle(), 1.01 * b.position_m.x() / 0.042);
+  EXPECT_NEAR(std::abs(turn.axis().y()), 1, 1e-3);
+  EXPECT_LT((b.rotation * b.rotation.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-9);
+  ASSERT_TRUE(set_ball(world, {1, 1, 0.042}));
+  EXPECT_EQ(ball(world).rotation, b.rotation);
+  EXPECT_EQ(ball(world).angular_velocity_rad_s, Eigen::Vector3d::Zero());
 }
 
 TEST(SimDynamics, TwoRobotsCollide) {
