@@ -64,8 +64,8 @@ int main(int argc, char** argv) {
   auto* population = app.add_option("--population", options.overrides.population, "population size");
   auto* generations = app.add_option("--generations", options.overrides.generations, "generations to run (the initial one included)");
   auto* trial = app.add_option("--trial", options.overrides.trial_length_s, "trial length_s in seconds");
-  auto* algorithm_flag = app.add_option("--algorithm", options.overrides.algorithm, "optimiser ([ga] algorithm)")
-                             ->check(CLI::IsMember({"paper-ga", "cmaes", "xnes", "pso", "de"}));
+  auto* algorithm_flag = app.add_option("--algorithm", options.overrides.algorithm, "optimiser ([ga] algorithm): " + algorithm_name_list())
+                             ->check(CLI::IsMember(std::vector<std::string>(algorithm_names().begin(), algorithm_names().end())));
   config->needs(out);
   out->needs(config);
   resume->excludes(config)->excludes(out)->excludes(seed)->excludes(population)->excludes(generations)->excludes(trial)->excludes(algorithm_flag);

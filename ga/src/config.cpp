@@ -4,10 +4,12 @@
 #include <cmath>
 #include <fstream>
 #include <set>
+#include <span>
 #include <sstream>
 
 #include <fmt/format.h>
 
+#include "gaitforge/ga/algorithm_factory.hpp"
 #include "gaitforge/ga/command_template.hpp"
 
 namespace gaitforge::ga {
@@ -55,6 +57,11 @@ class ConfigReader {
 
   Status choice(const toml::table& table, std::string_view section, std::string_view key,
                 std::initializer_list<std::string_view> allowed, std::string& out) const {
+    return choice(table, section, key, std::span<const std::string_view>(allowed.begin(), allowed.size()), out);
+  }
+
+  Status choice(const toml::table& table, std::string_view section, std::string_view key,
+                std::span<const std::string_view> allowed, std::string& out) const {
     if (!table.contains(key)) return success();
     if (Status read = string(table, section, key, out); !read) return read;
     if (std::find(allowed.begin(), allowed.end(), out) != allowed.end()) return success();
@@ -109,7 +116,7 @@ Status read_ga(const ConfigReader& reader, const toml::table& ga, RunConfig& con
   std::string ignored;
   std::string scaling = "rank";
   Status steps[] = {
-      reader.choice(ga, "ga", "algorithm", {"paper-ga", "cmaes", "xnes", "pso", "de"}, config.algorithm),
+      reader.choice(ga, "ga", "algorithm", algorithm_names(), config.algorithm),
       reader.number(ga, "ga", "seed", config.seed, 0, 9.0e15),
       reader.number(ga, "ga", "population", config.ga.population, 2, 1e7),
       reader.number(ga, "ga", "elite_count", config.ga.elite_count, 0, 1e7),

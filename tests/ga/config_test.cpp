@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "gaitforge/ga/algorithm_factory.hpp"
 #include "gaitforge/ga/config.hpp"
 #include "gaitforge/nao/joints.hpp"
 #include "gaitforge/nao/paper_walk.hpp"
@@ -88,6 +89,23 @@ TEST(ga_config, ErrorsNameFileLineAndKey) {
             "bad.toml:6:11: key 'evaluation.command': unknown placeholder {param} (known: {params} {fitness} {trace} "
             "{seed} {workdir} {bindir})");
   EXPECT_EQ(error_of("[ga\n"), "bad.toml:1:4: Error while parsing table header: expected ']', saw '\\n'");
+}
+
+TEST(ga_config, AlgorithmNamesAreTheFactorysTable) {
+  EXPECT_EQ(error_of("[ga]\nalgorithm = \"annealing\"\n" + kMinimal),
+            "bad.toml:2:13: key 'ga.algorithm': must be one of: paper-ga, cmaes, xnes, pso, de");
+  EXPECT_EQ(algorithm_name_list(), "paper-ga, cmaes, xnes, pso, de");
+  for (std::string_view name : algorithm_names()) {
+    auto config = parse_run_config("[ga]\npopulation = 6\nalgorithm = \"" + std::string(name) + "\"\n" + kMinimal, "named.toml");
+    ASSERT_TRUE(config.ok()) << name << ": " << config.error().message;
+    auto algorithm = make_algorithm(*config);
+    EXPECT_TRUE(algorithm.ok()) << name << ": " << (algorithm.ok() ? "" : algorithm.error().message);
+  }
+  RunConfig unknown = *parse_run_config(kMinimal, "minimal.toml");
+  unknown.algorithm = "annealing";
+  auto algorithm = make_algorithm(unknown);
+  ASSERT_FALSE(algorithm.ok());
+  EXPECT_EQ(algorithm.error().message, "unknown algorithm 'annealing' (known: paper-ga, cmaes, xnes, pso, de)");
 }
 
 TEST(ga_config, OverridesApplyAndRoundTrip) {

@@ -5,6 +5,7 @@
 
 #include <toml++/toml.h>
 
+#include "gaitforge/ga/algorithm_factory.hpp"
 #include "gaitforge/ga/number_text.hpp"
 #include "sphere_run.hpp"
 
@@ -145,6 +146,17 @@ TEST(ga_file_loop, RefusesABadConfigAndAnExistingRun) {
   const ProgramRun again = run_program(evolve_command(config, dir.path() / "run", 1), dir.path(), 20);
   EXPECT_EQ(again.exit.code, 1);
   EXPECT_NE(again.output.find("already holds a run; continue it with --resume"), std::string::npos) << again.output;
+}
+
+TEST(ga_file_loop, AnUnknownAlgorithmFlagNamesTheKnownOnes) {
+  TempDir dir;
+  const auto config = write_sphere_config(dir.path(), SphereRun{});
+  std::vector<std::string> command = evolve_command(config, dir.path() / "run", 1);
+  command.insert(command.end(), {"--algorithm", "annealing"});
+  const ProgramRun run = run_program(command, dir.path(), 20);
+  EXPECT_NE(run.exit.code, 0);
+  for (std::string_view name : algorithm_names()) EXPECT_NE(run.output.find(name), std::string::npos) << name << "\n" << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "run"));
 }
 
 }  // namespace
