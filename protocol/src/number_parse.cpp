@@ -30,6 +30,35 @@ const char* from_chars_like_strtod(const char* first, const char* last, double& 
 
 }  // namespace
 
+namespace detail {
+
+bool parse_simple_decimal(std::string_view s, double& value) {
+  if (parse_two_decimals(s, value)) return true;
+  constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  const char* p = s.data();
+  const char* const end = p + s.size();
+  const bool negative = p != end && *p == '-';
+  if (p != end && (*p == '-' || *p == '+')) ++p;
+  std::uint64_t mantissa = 0;
+  const char* const digits_start = p;
+  for (unsigned d; p != end && (d = digit_value(*p)) < 10; ++p) mantissa = mantissa * 10 + d;
+  std::ptrdiff_t digits = p - digits_start;
+  int fraction_digits = 0;
+  if (p != end) {
+    if (*p != '.') return false;
+    const char* const fraction_start = ++p;
+    for (unsigned d; p != end && (d = digit_value(*p)) < 10; ++p) mantissa = mantissa * 10 + d;
+    if (p != end) return false;
+    fraction_digits = static_cast<int>(p - fraction_start);
+    digits += fraction_digits;
+  }
+  if (digits == 0 || digits > 15) return false;
+  value = with_sign(static_cast<double>(mantissa) / kPow10[fraction_digits], negative);
+  return true;
+}
+
+}  // namespace detail
+
 double to_double_lenient(std::string_view atom) {
   double value = 0.0;
   if (detail::parse_simple_decimal(atom, value)) return value;

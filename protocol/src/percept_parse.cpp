@@ -5,10 +5,13 @@ namespace gaitforge::protocol {
 
 namespace {
 
+using detail::is_name;
 using detail::NodeRef;
 
-// A See's storage survives between frames, so steady-state parsing does not allocate.
+// A See's storage survives between frames, and so do its players' part lists, so steady-state
+// parsing does not allocate.
 thread_local Vision spare_vision;
+thread_local std::vector<std::vector<SeenBodyPart>> spare_parts;
 
 struct Reader {
   NumberMode mode;
@@ -19,7 +22,7 @@ struct Reader {
 
   bool polar(NodeRef pol, Polar& out) const {
     std::array<double, 3> v{};
-    if (!pol.valid() || pol.head() != "pol" || !detail::read_values<3>(pol, mode, v)) return false;
+    if (!pol.valid() || !is_name(pol.head(), "pol") || !detail::read_values<3>(pol, mode, v)) return false;
     out = {v[0], v[1], v[2]};
     return true;
   }
@@ -37,20 +40,20 @@ struct Reader {
       if (!item.is_list()) continue;
       const std::string_view name = item.head();
       int value = 0;
-      if (name == "unum") {
+      if (is_name(name, "unum")) {
         if (!detail::read_int_value(item, mode, value)) return false;
         gs.unum = value;
-      } else if (name == "team") {
+      } else if (is_name(name, "team")) {
         if (!detail::read_atom_value(item, gs.team.emplace())) return false;
-      } else if (name == "sl") {
+      } else if (is_name(name, "sl")) {
         if (!detail::read_int_value(item, mode, value)) return false;
         gs.score_left = value;
-      } else if (name == "sr") {
+      } else if (is_name(name, "sr")) {
         if (!detail::read_int_value(item, mode, value)) return false;
         gs.score_right = value;
-      } else if (name == "t") {
+      } else if (is_name(name, "t")) {
         if (!detail::read_value(item, mode, gs.game_time_s)) return false;
-      } else if (name == "pm") {
+      } else if (is_name(name, "pm")) {
         if (!detail::read_atom_value(item, gs.play_mode)) return false;
       }
     }
@@ -73,7 +76,7 @@ struct Reader {
     }
     if (!detail::read_double(at, mode, h.game_time_s)) return false;
     at = at.next();
-    if (at.text() != "self") {
+    if (!is_name(at.text(), "self")) {
       double direction = 0.0;
       if (!detail::read_double(at, mode, direction)) return false;
       h.direction_deg = direction;
@@ -105,8 +108,8 @@ struct Reader {
     // The common layout (HJ (n name) (ax value)) directly; find_list for any other order.
     NodeRef n = list.child(1);
     NodeRef ax = n.valid() ? n.next() : NodeRef{};
-    if (!n.valid() || n.head() != "n") n = detail::find_list(list, "n");
-    if (!ax.valid() || ax.head() != "ax") ax = detail::find_list(list, "ax");
+    if (!n.valid() || !is_name(n.head(), "n")) n = detail::find_list(list, "n");
+    if (!ax.valid() || !is_name(ax.head(), "ax")) ax = detail::find_list(list, "ax");
     if (!n.valid() || n.size() < 2 || !n.child(1).is_atom() || !detail::read_value(ax, mode, j.angle_deg)) return false;
     const NodeRef name = n.child(1);
     if (name.node().escaped || j.name != name.text()) detail::assign_atom(name, j.name);
@@ -126,12 +129,16 @@ struct Reader {
 
   bool player(NodeRef entry, Vision& v) const {
     SeenPlayer p;
+    if (!spare_parts.empty()) {
+      p.parts = std::move(spare_parts.back());
+      spare_parts.pop_back();
+    }
     for (NodeRef item : entry.children()) {
       if (!item.is_list()) continue;
       const std::string_view name = item.head();
-      if (name == "team") {
+      if (is_name(name, "team")) {
         if (!detail::read_atom_value(item, p.team.emplace())) return false;
-      } else if (name == "id") {
+      } else if (is_name(name, "id")) {
         int id = 0;
         if (!detail::read_int_value(item, mode, id)) return false;
         p.id = id;
@@ -149,22 +156,22 @@ struct Reader {
 
   bool see_entry(NodeRef entry, Vision& v) const {
     const std::string_view name = entry.head();
-    if (name == "P") return player(entry, v);
-    if (name == "L") {
+    if (is_name(name, "P")) return player(entry, v);
+    if (is_name(name, "L")) {
       SeenLine line;
       if (entry.size() != 3 || !polar(entry.child(1), line.a) || !polar(entry.child(2), line.b)) return false;
       v.order.push_back({SeenKind::line, static_cast<std::uint32_t>(v.lines.size())});
       v.lines.push_back(line);
       return true;
     }
-    if (name == "mypos" || name == "ballpos") {
+    if (is_name(name, "mypos") || is_name(name, "ballpos")) {
       Vec3 xyz{};
       if (!detail::read_values<3>(entry, mode, xyz)) return false;
-      (name == "mypos" ? v.mypos_m : v.ballpos_m) = xyz;
-      v.order.push_back({name == "mypos" ? SeenKind::mypos : SeenKind::ballpos, 0});
+      (is_name(name, "mypos") ? v.mypos_m : v.ballpos_m) = xyz;
+      v.order.push_back({is_name(name, "mypos") ? SeenKind::mypos : SeenKind::ballpos, 0});
       return true;
     }
-    if (name == "myorien") {
+    if (is_name(name, "myorien")) {
       double deg = 0.0;
       if (!detail::read_value(entry, mode, deg)) return false;
       v.myorien_deg = deg;
@@ -172,7 +179,7 @@ struct Reader {
       return true;
     }
     const NodeRef pol = entry.child(1);
-    if (!name.empty() && entry.size() == 2 && pol.is_list() && pol.head() == "pol") {
+    if (!name.empty() && entry.size() == 2 && pol.is_list() && is_name(pol.head(), "pol")) {
       SeenObject& object = v.objects.emplace_back();
       object.name.assign(name);
       if (!polar(pol, object.pol)) {
@@ -201,6 +208,10 @@ struct Reader {
 
 void clear(Vision& v) {
   v.objects.clear();
+  for (SeenPlayer& player : v.players) {
+    player.parts.clear();
+    spare_parts.push_back(std::move(player.parts));
+  }
   v.players.clear();
   v.lines.clear();
   v.mypos_m.reset();
@@ -244,21 +255,21 @@ Status parse_percept(std::string_view frame, Percept& out, const PerceptOptions&
     if (!predicate.is_list()) continue;
     const std::string_view name = predicate.head();
     bool ok = true;
-    if (name == "HJ") {
+    if (is_name(name, "HJ")) {
       ok = read.joint(predicate, out, joints.used);
-    } else if (name == "time") {
+    } else if (is_name(name, "time")) {
       ok = read.time(predicate, out);
-    } else if (name == "GS") {
+    } else if (is_name(name, "GS")) {
       ok = read.game_state(predicate, out);
-    } else if (name == "GYR") {
+    } else if (is_name(name, "GYR")) {
       ok = read.gyro(predicate, out);
-    } else if (name == "ACC") {
+    } else if (is_name(name, "ACC")) {
       ok = read.acc(predicate, out);
-    } else if (name == "FRP") {
+    } else if (is_name(name, "FRP")) {
       ok = read.force(predicate, out);
-    } else if (name == "See") {
+    } else if (is_name(name, "See")) {
       if (const auto bad = read.vision(predicate, out)) return Error{*bad, "malformed See entry"};
-    } else if (name == "hear") {
+    } else if (is_name(name, "hear")) {
       ok = read.hear(predicate, out);
     } else {
       out.unknown.emplace_back(predicate.text());

@@ -40,13 +40,51 @@ ByteClass class_of(char c) { return kClass[static_cast<unsigned char>(c)]; }
 
 bool is_escapable(char c) { return c == '"' || c == '(' || c == ')' || c == '\'' || c == '\\'; }
 
+// Where a frame's atoms can end: `stop` is its last byte that is no plain atom byte (or its
+// first byte if there is none). A scan from before `stop` ends at `stop` at the latest, so it
+// needs no bounds test per byte; only an atom at the very end of the frame does.
+struct AtomBounds {
+  const char* stop;
+  const char* end;
+};
+
+AtomBounds atom_bounds(const char* begin, const char* end) {
+  const char* last = end;
+  while (last != begin && kPlainAtomByte[static_cast<unsigned char>(last[-1])]) --last;
+  return {last != begin ? last - 1 : begin, end};
+}
+
+const char* skip_plain_atom_bytes(const char* p, AtomBounds bounds) {
+  if (p <= bounds.stop) {
+    while (kPlainAtomByte[static_cast<unsigned char>(*p)]) ++p;
+    return p;
+  }
+  while (p < bounds.end && kPlainAtomByte[static_cast<unsigned char>(*p)]) ++p;
+  return p;
+}
+
+// The rest of an atom from a backslash on: it escapes the next byte if that is one of
+// " ( ) ' \ and is literal otherwise.
+const char* scan_escapes(const char* p, AtomBounds bounds, bool& escaped) {
+  const char* const end = bounds.end;
+  while (p < end && *p == '\\') {
+    const bool escape = p + 1 < end && is_escapable(p[1]);
+    escaped |= escape;
+    p = skip_plain_atom_bytes(p + (escape ? 2 : 1), bounds);
+  }
+  return p;
+}
+
 }  // namespace
 
 // One pass over the frame into the Document's reused node storage. All parser state is in
 // locals so the compiler keeps it in registers (node writes cannot alias it).
+//
+// Nodes are stored in preorder, so a list's first child, if any, is the node right after it.
+// While a list is open its first_child field holds its parent's index instead (the parser
+// needs no stack); closing the list sets first_child and child_count.
 Status parse_sexp(std::string_view frame, Document& doc, const SexpLimits& limits) {
   doc.frame_ = frame;
-  doc.open_.clear();
   doc.first_root_ = kNoNode;
   doc.root_count_ = 0;
   doc.error_.reset();
@@ -60,6 +98,7 @@ Status parse_sexp(std::string_view frame, Document& doc, const SexpLimits& limit
   std::uint32_t depth = 0;
   std::uint32_t list = kNoNode;        // innermost open list
   std::uint32_t last_child = kNoNode;  // its last child so far
+  std::uint32_t children = 0;          // and how many it has so far
   std::uint32_t last_root = kNoNode;
   std::uint32_t root_start = 0;        // first node of the current top-level list
   std::size_t root_count = 0;
@@ -72,7 +111,7 @@ Status parse_sexp(std::string_view frame, Document& doc, const SexpLimits& limit
   // A new node, linked into the innermost open list or, for a top-level atom, the root chain.
   // Top-level lists are linked when complete.
   const auto add = [&](const char* text, std::size_t size, NodeKind kind) __attribute__((always_inline)) -> Node& {
-    if (count == capacity) {
+    if (count == capacity) [[unlikely]] {
       doc.nodes_.resize(std::max<std::size_t>(64, 2 * doc.nodes_.size()));
       nodes = doc.nodes_.data();
       capacity = static_cast<std::uint32_t>(doc.nodes_.size());
@@ -81,9 +120,9 @@ Status parse_sexp(std::string_view frame, Document& doc, const SexpLimits& limit
     Node& node = nodes[index];
     node = Node{std::string_view(text, size), kNoNode, kNoNode, 0, kind, false, false};
     if (depth != 0) {
-      if (last_child == kNoNode) nodes[list].first_child = index; else nodes[last_child].next_sibling = index;
+      if (last_child != kNoNode) nodes[last_child].next_sibling = index;
       last_child = index;
-      ++nodes[list].child_count;
+      ++children;
     } else if (kind == NodeKind::atom) {
       link_root(index);
     }
@@ -100,95 +139,86 @@ Status parse_sexp(std::string_view frame, Document& doc, const SexpLimits& limit
     return *doc.error_;
   };
 
-  // The rest of an atom from a backslash on: it escapes the next byte if that is one of
-  // " ( ) ' \ and is literal otherwise.
-  const auto scan_escapes = [end](const char* at, bool& escaped) {
-    while (at < end && *at == '\\') {
-      const bool escape = at + 1 < end && is_escapable(at[1]);
-      escaped |= escape;
-      at += escape ? 2 : 1;
-      while (at < end && kPlainAtomByte[static_cast<unsigned char>(*at)]) ++at;
-    }
-    return at;
-  };
-
+  const AtomBounds atoms = atom_bounds(begin, end);
   const char* p = begin;
   while (p < end) {
-    if (kPlainAtomByte[static_cast<unsigned char>(*p)] && *p != ';') {
-      // Atoms are most tokens: one table test per byte. (A `;` inside an atom is part of it; at
-      // a token start it opens a comment.)
-      const char* start = p;
-      do ++p; while (p < end && kPlainAtomByte[static_cast<unsigned char>(*p)]);
+    const ByteClass kind = class_of(*p);
+    if (kind == ByteClass::atom) {  // most tokens
+      const char* const start = p;
+      p = skip_plain_atom_bytes(p + 1, atoms);
       bool escaped = false;
-      p = scan_escapes(p, escaped);
+      if (p < end && *p == '\\') [[unlikely]] p = scan_escapes(p, atoms, escaped);
       add(start, static_cast<std::size_t>(p - start), NodeKind::atom).escaped = escaped;
-      continue;
-    }
-    switch (class_of(*p)) {
-      case ByteClass::space:
-        ++p;
-        break;
-      case ByteClass::open:
-        if (depth >= max_depth) return finish(p, "nesting too deep");
-        if (depth == 0) root_start = count;
-        add(p, 1, NodeKind::list);
-        if (depth > 0) doc.open_.push_back({list, last_child});
-        list = count - 1;
-        last_child = kNoNode;
-        ++depth;
-        ++p;
-        break;
-      case ByteClass::close: {
-        if (depth == 0) return finish(p, "unbalanced ')'");
-        Node& closed = nodes[list];
-        closed.text = std::string_view(closed.text.data(), static_cast<std::size_t>(p + 1 - closed.text.data()));
-        if (--depth == 0) {
-          link_root(list);
-        } else {
-          list = doc.open_.back().list;
-          last_child = doc.open_.back().last_child;
-          doc.open_.pop_back();
-        }
-        ++p;
-        break;
+    } else if (kind == ByteClass::space) {
+      ++p;
+    } else if (kind == ByteClass::open) {
+      if (depth >= max_depth) [[unlikely]] return finish(p, "nesting too deep");
+      if (depth == 0) root_start = count;
+      add(p, 1, NodeKind::list).first_child = list;
+      if (depth != 0) nodes[list].child_count = children;  // the parent's, resumed at the close
+      list = count - 1;
+      last_child = kNoNode;
+      children = 0;
+      ++depth;
+      ++p;
+    } else if (kind == ByteClass::close) {
+      if (depth == 0) [[unlikely]] return finish(p, "unbalanced ')'");
+      Node& closed = nodes[list];
+      closed.text = std::string_view(closed.text.data(), static_cast<std::size_t>(p + 1 - closed.text.data()));
+      const std::uint32_t parent = closed.first_child;
+      closed.first_child = children != 0 ? list + 1 : kNoNode;
+      closed.child_count = children;
+      if (--depth == 0) {
+        link_root(list);
+      } else {
+        last_child = list;
+        children = nodes[parent].child_count;
+        list = parent;
       }
-      case ByteClass::semicolon:
-        while (p < end && *p != '\n' && *p != '\0') ++p;
-        break;
-      case ByteClass::dquote: {
-        const char* open_quote = p++;
-        bool escaped = false;
-        const char* start = p;
-        while (p < end && *p != '"') {
-          if (*p == '\0') return finish(p, "NUL byte");
-          if (*p == '\\' && p + 1 < end && is_escapable(p[1])) {
-            escaped = true;
+      ++p;
+    } else {
+      switch (kind) {
+        case ByteClass::semicolon:
+          while (p < end && *p != '\n' && *p != '\0') ++p;
+          break;
+        case ByteClass::dquote: {
+          const char* open_quote = p++;
+          bool escaped = false;
+          const char* start = p;
+          while (p < end && *p != '"') {
+            if (*p == '\0') return finish(p, "NUL byte");
+            if (*p == '\\' && p + 1 < end && is_escapable(p[1])) {
+              escaped = true;
+              ++p;
+            }
             ++p;
           }
+          if (p >= end) return finish(open_quote, "unterminated quoted string");
+          Node& atom = add(start, static_cast<std::size_t>(p - start), NodeKind::atom);
+          atom.quoted = true;
+          atom.escaped = escaped;
           ++p;
+          break;
         }
-        if (p >= end) return finish(open_quote, "unterminated quoted string");
-        Node& atom = add(start, static_cast<std::size_t>(p - start), NodeKind::atom);
-        atom.quoted = true;
-        atom.escaped = escaped;
-        ++p;
-        break;
+        case ByteClass::backslash: {  // an atom that starts with an escape
+          const char* start = p;
+          bool escaped = false;
+          p = scan_escapes(p, atoms, escaped);
+          add(start, static_cast<std::size_t>(p - start), NodeKind::atom).escaped = escaped;
+          break;
+        }
+        case ByteClass::nul:
+          return finish(p, "NUL byte");
+        case ByteClass::squote:
+          return finish(p, "quote prefix not supported");
+        case ByteClass::control:
+          return finish(p, "control byte");
+        case ByteClass::atom:
+        case ByteClass::space:
+        case ByteClass::open:
+        case ByteClass::close:
+          break;  // handled above
       }
-      case ByteClass::backslash: {  // an atom that starts with an escape
-        const char* start = p;
-        bool escaped = false;
-        p = scan_escapes(p, escaped);
-        add(start, static_cast<std::size_t>(p - start), NodeKind::atom).escaped = escaped;
-        break;
-      }
-      case ByteClass::atom:
-        break;  // handled above
-      case ByteClass::nul:
-        return finish(p, "NUL byte");
-      case ByteClass::squote:
-        return finish(p, "quote prefix not supported");
-      case ByteClass::control:
-        return finish(p, "control byte");
     }
   }
   if (depth != 0) return finish(nodes[root_start].text.data(), "unclosed '('");

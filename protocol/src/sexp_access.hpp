@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstring>
 #include <string>
 #include <string_view>
 
@@ -13,22 +14,28 @@ namespace gaitforge::protocol::detail {
 
 using NodeRef = Document::NodeRef;
 
-// The slow path of read_double: anything but a plain decimal.
+// The slow path of read_double: anything but a two-decimal number.
 bool read_double_slow(std::string_view atom, NumberMode mode, double& out);
 
 // The atom's number per `mode`. False if `node` is not an atom, or not numeric in strict mode.
 inline bool read_double(NodeRef node, NumberMode mode, double& out) {
   if (!node.valid() || !node.is_atom()) return false;
-  if (parse_simple_decimal(node.text(), out)) return true;
+  if (parse_two_decimals(node.text(), out)) return true;
   return read_double_slow(node.text(), mode, out);
 }
 
 bool read_int(NodeRef node, NumberMode mode, int& out);
 
+// a == name, for the literal names the parsers look for: inlined, a length test and then a
+// memcmp of known size the compiler expands in place (std::string_view's == may be a call).
+[[gnu::always_inline]] inline bool is_name(std::string_view a, std::string_view name) {
+  return a.size() == name.size() && std::memcmp(a.data(), name.data(), name.size()) == 0;
+}
+
 // The first child list of `list` whose head atom is `name`, or an invalid NodeRef.
-inline NodeRef find_list(NodeRef list, std::string_view name) {
+[[gnu::always_inline]] inline NodeRef find_list(NodeRef list, std::string_view name) {
   for (NodeRef child : list.children()) {
-    if (child.is_list() && child.head() == name) return child;
+    if (child.is_list() && is_name(child.head(), name)) return child;
   }
   return {};
 }

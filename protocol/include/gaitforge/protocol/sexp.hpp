@@ -150,11 +150,6 @@ class Document {
   std::uint32_t first_root_ = kNoNode;
   std::size_t root_count_ = 0;
   std::optional<Error> error_;
-  struct OpenList {
-    std::uint32_t list;
-    std::uint32_t last_child;
-  };
-  std::vector<OpenList> open_;  // parser scratch, kept to avoid reallocation
 };
 
 inline Document::ListView Document::NodeRef::children() const { return {doc_, node().first_child}; }
