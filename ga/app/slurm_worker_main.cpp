@@ -47,6 +47,11 @@ int main(int argc, char** argv) {
       ++failures;
     }
   });
-  if (!finished) return 128 + stop_signal_number();
+  if (!finished) {
+    // The coordinator resubmits what has no outcome; this line says why in the task's log.
+    std::printf("gaitforge-slurm-worker: stopped by signal %d (scancel or the job's time limit): unfinished evaluations killed\n",
+                stop_signal_number());
+    return 128 + stop_signal_number();
+  }
   return failures == 0 ? 0 : 1;
 }

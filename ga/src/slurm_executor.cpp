@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <thread>
 
@@ -27,6 +28,7 @@ constexpr std::chrono::milliseconds kVisibilityGrace{1000};
 constexpr std::chrono::milliseconds kOutcomePoll{50};
 constexpr std::chrono::seconds kCancelWait{60};
 constexpr int kSubmitTries = 3;
+constexpr std::string_view kGoneFromQueue = "(gone from the queue)";
 
 std::string shell_quoted(const std::string& text) {
   std::string out = "'";
@@ -35,6 +37,11 @@ std::string shell_quoted(const std::string& text) {
 }
 
 void log_line(const std::filesystem::path& log, const std::string& line) { std::ofstream(log, std::ios::app) << line << "\n"; }
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
 
 std::vector<std::string> read_job_list(const std::filesystem::path& file) {
   std::vector<std::string> jobs;
@@ -71,6 +78,7 @@ void cancel_jobs_left_in(const std::filesystem::path& run_root, const std::funct
 }
 
 struct SlurmExecutor::Submission {
+  std::size_t number = 0;  // submission-NNN
   std::string job;
   std::vector<std::vector<std::size_t>> shares;         // the tasks of each array task
   std::vector<std::optional<Clock::time_point>> ended;  // when squeue first showed it ended
@@ -117,23 +125,38 @@ Expected<std::unique_ptr<SlurmExecutor>> SlurmExecutor::create(SlurmSettings set
     std::size_t number = 0;
     if (std::sscanf(name.c_str(), "submission-%zu.toml", &number) == 1) executor->submissions_ = std::max(executor->submissions_, number);
   }
+  if (executor->settings_.time_limit_min != 0 && 60.0 * static_cast<double>(executor->settings_.time_limit_min) < executor->worst_case_s()) {
+    executor->tell_(fmt::format("slurm: time_limit_min = {} is shorter than an array task's worst case ({:.0f} s: its share at "
+                                "timeout_s per attempt); Slurm may end tasks whose evaluations are within timeout_s",
+                                executor->settings_.time_limit_min, executor->worst_case_s()));
+  }
   std::vector<std::string> check = executor->sbatch_arguments(1, "/dev/null");
   check.insert(check.end(), {script.string(), "/dev/null"});
   if (Status s = executor->queue_.check(check); !s) return s.error();
   return executor;
 }
 
+double SlurmExecutor::worst_case_s() const {
+  const double waves = std::ceil(static_cast<double>(settings_.evaluations_per_task) / static_cast<double>(policy_.workers));
+  return waves * (1 + policy_.retries) * policy_.timeout_s;
+}
+
+// Past the worst case by a minute unless set: the node-side timeout_s ends a stuck evaluation
+// first, and Slurm's limit is the backstop for a worker that cannot end its own.
+std::size_t SlurmExecutor::time_limit_min() const {
+  if (settings_.time_limit_min != 0) return settings_.time_limit_min;
+  return static_cast<std::size_t>(std::ceil(worst_case_s() / 60.0)) + 1;
+}
+
+std::filesystem::path SlurmExecutor::task_log(std::size_t submission, std::string_view array_task) const {
+  return folder_ / fmt::format("submission-{:03}-{}.log", submission, array_task);
+}
+
 std::vector<std::string> SlurmExecutor::sbatch_arguments(std::size_t array_tasks, const std::filesystem::path& output) const {
-  std::size_t minutes = settings_.time_limit_min;
-  if (minutes == 0) {
-    const double waves = std::ceil(static_cast<double>(settings_.evaluations_per_task) / static_cast<double>(policy_.workers));
-    const double seconds = waves * (1 + policy_.retries) * policy_.timeout_s;
-    minutes = static_cast<std::size_t>(std::ceil(seconds / 60.0)) + 1;
-  }
   std::vector<std::string> arguments{"--job-name=gaitforge-" + run_root_.filename().string(),
                                      fmt::format("--array=0-{}", array_tasks - 1),
                                      fmt::format("--cpus-per-task={}", policy_.workers),
-                                     fmt::format("--time={}", minutes),
+                                     fmt::format("--time={}", time_limit_min()),
                                      "--output=" + output.string(),
                                      "--open-mode=append",
                                      "--chdir=" + run_root_.string(),
@@ -155,7 +178,7 @@ Expected<SlurmExecutor::Submission> SlurmExecutor::submit(std::span<const Evalua
   if (Status s = write_file_atomically(manifest_file, manifest_text(manifest)); !s) return s.error();
 
   const std::size_t array_tasks = (which.size() + settings_.evaluations_per_task - 1) / settings_.evaluations_per_task;
-  std::vector<std::string> arguments = sbatch_arguments(array_tasks, folder_ / fmt::format("submission-{:03}-%a.log", number));
+  std::vector<std::string> arguments = sbatch_arguments(array_tasks, task_log(number, "%a"));
   arguments.insert(arguments.end(), {(folder_ / "worker.sh").string(), manifest_file.string()});
   Expected<std::string> job = Error{"not submitted"};
   for (int attempt = 1; attempt <= kSubmitTries; ++attempt) {
@@ -167,7 +190,7 @@ Expected<SlurmExecutor::Submission> SlurmExecutor::submit(std::span<const Evalua
   jobs_.push_back(*job);
   std::ofstream(folder_ / "jobs.txt", std::ios::app) << *job << "\n";
 
-  Submission submission{*job, {}, std::vector<std::optional<Clock::time_point>>(array_tasks), std::vector<std::string>(array_tasks)};
+  Submission submission{number, *job, {}, std::vector<std::optional<Clock::time_point>>(array_tasks), std::vector<std::string>(array_tasks)};
   for (std::size_t k = 0; k < array_tasks; ++k) {
     std::vector<std::size_t> share;
     for (std::size_t i = k * settings_.evaluations_per_task; i < std::min(which.size(), (k + 1) * settings_.evaluations_per_task); ++i) {
@@ -270,12 +293,18 @@ bool SlurmExecutor::run(std::span<const EvaluationTask> tasks, const DoneFn& don
             if (seen != states->end() && slurm_state_active(seen->state)) continue;
             if (!submission.ended[k]) {
               submission.ended[k] = Clock::now();
-              submission.end_state[k] = seen != states->end() ? seen->state : "(gone from the queue)";
+              submission.end_state[k] = seen != states->end() ? seen->state : std::string(kGoneFromQueue);
               continue;
             }
             if (Clock::now() - *submission.ended[k] < kVisibilityGrace) continue;
-            const std::string why = fmt::format("slurm task {}_{} ended {} with {} evaluation(s) unfinished", submission.job, k,
-                                                submission.end_state[k], missing.size());
+            std::string state = submission.end_state[k];
+            if (state == kGoneFromQueue) {
+              // Forgotten before it was seen ending: the kill line slurmstepd left in its output says how.
+              if (auto logged = end_state_in_task_log(read_text(task_log(submission.number, std::to_string(k))))) state = *logged;
+            }
+            if (state == "TIMEOUT") state += fmt::format(" (its time limit, {} min)", time_limit_min());
+            const std::string why =
+                fmt::format("slurm task {}_{} ended {} with {} evaluation(s) unfinished", submission.job, k, state, missing.size());
             tell_(why + (std::any_of(missing.begin(), missing.end(), [&](std::size_t t) { return losses[t] < kResubmissions; })
                              ? "; resubmitting them"
                              : ""));

@@ -55,6 +55,19 @@ std::optional<ArrayTaskState> parse_squeue_line(std::string_view line) {
   return task;
 }
 
+std::optional<std::string> end_state_in_task_log(std::string_view log) {
+  std::optional<std::string> state;
+  for (std::size_t at = log.find("*** JOB "); at != std::string_view::npos; at = log.find("*** JOB ", at + 1)) {
+    const std::string_view line = log.substr(at, log.find('\n', at) - at);
+    if (line.find(" DUE TO TIME LIMIT") != std::string_view::npos) {
+      state = "TIMEOUT";
+    } else if (line.find(" CANCELLED AT ") != std::string_view::npos) {
+      state = "CANCELLED";
+    }
+  }
+  return state;
+}
+
 Expected<SlurmQueue::Output> SlurmQueue::run(std::vector<std::string> argv) const {
   auto child = ChildProcess::spawn({argv, {}, command_log_, true, false});
   if (!child) return Error{argv.front() + ": " + child.error().message};

@@ -44,6 +44,17 @@ gaitforge_add_test(ga_slurm_tests
   TIMEOUT 120)
 add_dependencies(ga_slurm_tests ga_sphere_evaluator gaitforge-evolve gaitforge-slurm-worker)
 
+# A task ended by Slurm's own time limit: slurmctld counts limits in minutes and checks them
+# every 30 s (fixed in its source), so even with the limit brought forward by scontrol the two
+# kills of the test (submission and resubmission) are two checks apart: about a minute, hence
+# a program of its own with room for a loaded machine.
+gaitforge_add_test(ga_slurm_time_limit_tests
+  SOURCES slurm_time_limit_test.cpp slurm_cluster.cpp
+  LIBS gaitforge_ga ga_test_support
+  LABELS slurm
+  TIMEOUT 300)
+add_dependencies(ga_slurm_time_limit_tests ga_sphere_evaluator gaitforge-evolve gaitforge-slurm-worker)
+
 if(GAITFORGE_BENCHMARKS)
   add_executable(ga_bench ga_bench.cpp)
   target_link_libraries(ga_bench PRIVATE gaitforge_ga ga_test_support benchmark::benchmark)

@@ -57,6 +57,17 @@ TEST(ga_slurm_queue, ReadsSqueueLinesAndTellsActiveStates) {
   }
 }
 
+TEST(ga_slurm_queue, ReadsHowATaskEndedFromItsLog) {
+  const std::string start = "gaitforge-slurm-worker: task 0 of m.toml: 4 evaluation(s), 1 at once\n";
+  EXPECT_EQ(end_state_in_task_log(start + "slurmstepd-vm: error: *** JOB 2 ON vm CANCELLED AT 2026-12-13T06:54:55 DUE TO TIME LIMIT ***\n"),
+            "TIMEOUT");
+  EXPECT_EQ(end_state_in_task_log(start + "slurmstepd: error: *** JOB 7 ON node3 CANCELLED AT 2026-12-13T06:54:55 ***\n"), "CANCELLED");
+  EXPECT_EQ(end_state_in_task_log(start + "slurmstepd: error: *** JOB 7 ON node3 CANCELLED AT 2026-12-13T06:54:55 DUE TO TIME LIMIT ***"),
+            "TIMEOUT") << "a last line without its newline";
+  EXPECT_FALSE(end_state_in_task_log(start));
+  EXPECT_FALSE(end_state_in_task_log(""));
+}
+
 TEST(ga_slurm_files, ManifestRoundTripsAndSharesTheEvaluations) {
   TempDir dir;
   SlurmManifest manifest{{2, 0.5, 1}, 3, {}};

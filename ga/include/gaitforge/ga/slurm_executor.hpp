@@ -34,6 +34,9 @@ class SlurmExecutor final : public Executor {
   struct Submission;
   SlurmExecutor(SlurmSettings settings, LocalExecutorSettings policy, std::filesystem::path run_root,
                 std::function<bool()> stop_requested, std::function<void(const std::string&)> tell);
+  double worst_case_s() const;       // an array task's share, every attempt running to timeout_s
+  std::size_t time_limit_min() const;  // sbatch --time
+  std::filesystem::path task_log(std::size_t submission, std::string_view array_task) const;
   std::vector<std::string> sbatch_arguments(std::size_t array_tasks, const std::filesystem::path& output) const;
   Expected<Submission> submit(std::span<const EvaluationTask> tasks, const std::vector<std::size_t>& which);
 

@@ -23,6 +23,11 @@ struct ArrayTaskState {
 };
 std::optional<ArrayTaskState> parse_squeue_line(std::string_view line);
 
+// How a task ended, from the line slurmstepd writes into its output when it kills the job
+// ("*** JOB 12 ON node CANCELLED AT <time> DUE TO TIME LIMIT ***"): "TIMEOUT" or "CANCELLED".
+// For a task squeue has already forgotten (and sacct, without a database, never knew).
+std::optional<std::string> end_state_in_task_log(std::string_view log);
+
 class SlurmQueue {
  public:
   explicit SlurmQueue(std::filesystem::path command_log) : command_log_(std::move(command_log)) {}
