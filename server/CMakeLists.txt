@@ -4,6 +4,7 @@ add_library(gaitforge_server STATIC
   src/command_line.cpp
   src/config_file.cpp
   src/connection.cpp
+  src/fouls.cpp
   src/game.cpp
   src/match.cpp
   src/match_monitor.cpp
@@ -11,6 +12,8 @@ add_library(gaitforge_server STATIC
   src/monitor_scene.cpp
   src/play_mode.cpp
   src/roster.cpp
+  src/safe_reposition.cpp
+  src/scoring_rules.cpp
   src/server.cpp
 )
 target_include_directories(gaitforge_server PUBLIC include)

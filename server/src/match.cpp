@@ -54,7 +54,7 @@ double yaw_deg_of(const Eigen::Matrix3d& rotation) {
 Match::Match(const Settings& settings)
     : settings_(settings),
       world_(world_config(settings)),
-      game_(settings.rules, settings.field),
+      game_(settings.rules, settings.field, sim::kStepS),
       roster_(settings.rules, settings.field),
       random_(settings.seed),
       vision_noise_(settings.seed ^ 0x9e3779b97f4a7c15ULL),
@@ -384,11 +384,7 @@ void Match::apply_trainer(const protocol::TrainerCommand& command) {
             remove_body(*agent);
           }
         } else if constexpr (std::is_same_v<T, protocol::ReposPlayer>) {
-          if (Agent* agent = agent_by_ref(c.player)) {
-            const Eigen::Vector2d place = roster_.next_line_up_position(agent->side);
-            move_torso(*agent, place.x(), place.y(), settings_.field.agent_radius_m,
-                       agent->side == TeamSide::left ? -90.0 : 90.0);
-          }
+          if (Agent* agent = agent_by_ref(c.player)) apply_orders(game_.repos(field_view(), agent->side, agent->unum));
         } else if constexpr (std::is_same_v<T, protocol::SetGameTime>) {
           if (c.time_s >= 0.0 && std::isfinite(c.time_s)) game_.set_game_time(c.time_s);
         } else if constexpr (std::is_same_v<T, protocol::SetScore>) {
@@ -413,9 +409,14 @@ void Match::apply_orders(const RefereeOrders& orders) {
   for (const auto& move : orders.moves) {
     for (auto& agent : agents_) {
       if (agent.robot && agent.side == move.side && agent.unum == move.unum) {
-        move_torso(agent, move.xy_m.x(), move.xy_m.y(), std::nullopt, std::nullopt);
+        const Eigen::Vector3d torso = sim::robot_truth(world_, *agent.robot).torso.position_m;
+        // Rigidly, as the real referee moves agents: a fallen robot stays fallen where it lands.
+        sim::move_robot(world_, *agent.robot, {move.xy_m.x(), move.xy_m.y(), move.z_m.value_or(torso.z())});
       }
     }
+  }
+  for (const auto& foul : orders.fouls) {
+    new_fouls_.push_back({++foul_count_, static_cast<int>(foul.type), foul.side == TeamSide::left ? 1 : 2, foul.unum});
   }
 }
 
@@ -424,20 +425,57 @@ FieldView Match::field_view() const {
   const sim::BallState ball = sim::ball(world_);
   view.ball_m = ball.position_m;
   view.ball_velocity_m_s = ball.velocity_m_s;
+  std::vector<sim::Transform> bodies;
   for (const auto& agent : agents_) {
+    if (agent.robot && !agent.disconnected) ++view.connected_agents;
     if (!agent.robot || agent.side == TeamSide::none) continue;
-    view.players.push_back({agent.side, agent.unum, sim::robot_truth(world_, *agent.robot).torso.position_m});
-  }
-  for (const auto& contact : sim::last_contacts(world_)) {
-    if (!contact.with_ball) continue;
-    for (const auto& agent : agents_) {
-      if (agent.robot == contact.robot && agent.side != TeamSide::none) {
-        const bool seen = std::any_of(view.touches.begin(), view.touches.end(), [&](const BallTouch& t) {
-          return t.side == agent.side && t.unum == agent.unum;
-        });
-        if (!seen) view.touches.push_back({agent.side, agent.unum});
-      }
+    const sim::RobotTruth truth = sim::robot_truth(world_, *agent.robot);
+    PlayerOnField player{agent.side, agent.unum, truth.torso.position_m, truth.torso_velocity_m_s};
+    sim::body_transforms(world_, *agent.robot, bodies);
+    player.box_min_offset_m = player.box_max_offset_m = Eigen::Vector2d::Zero();
+    for (const auto& body : bodies) {
+      const Eigen::Vector2d offset = (body.position_m - truth.torso.position_m).head<2>();
+      player.box_min_offset_m = player.box_min_offset_m.cwiseMin(offset);
+      player.box_max_offset_m = player.box_max_offset_m.cwiseMax(offset);
     }
+    // Body centres span less than the bodies themselves.
+    constexpr double kBodyMarginM = 0.05;
+    player.box_min_offset_m.array() -= kBodyMarginM;
+    player.box_max_offset_m.array() += kBodyMarginM;
+    view.players.push_back(player);
+  }
+  auto player_of = [&](sim::RobotId robot) -> std::optional<BallTouch> {
+    for (const auto& agent : agents_) {
+      if (agent.robot == robot && agent.side != TeamSide::none) return BallTouch{agent.side, agent.unum};
+    }
+    return std::nullopt;
+  };
+  std::vector<int> points_per_contact;
+  for (const auto& contact : sim::last_contacts(world_)) {
+    const auto who = player_of(contact.robot);
+    if (!who) continue;
+    if (contact.with_ball) {
+      const bool seen = std::any_of(view.touches.begin(), view.touches.end(), [&](const BallTouch& t) {
+        return t.side == who->side && t.unum == who->unum;
+      });
+      if (!seen) view.touches.push_back(*who);
+      continue;
+    }
+    const auto other = player_of(contact.other_robot);
+    if (!other) continue;
+    auto same = [](const BallTouch& x, const BallTouch& y) { return x.side == y.side && x.unum == y.unum; };
+    std::size_t i = 0;
+    while (i < view.contacts.size() && !((same(view.contacts[i].a, *who) && same(view.contacts[i].b, *other)) ||
+                                         (same(view.contacts[i].a, *other) && same(view.contacts[i].b, *who)))) {
+      ++i;
+    }
+    if (i == view.contacts.size()) {
+      view.contacts.push_back({*who, *other, Eigen::Vector3d::Zero()});
+      points_per_contact.push_back(0);
+    }
+    // Running mean of the pair's contact points.
+    const int n = ++points_per_contact[i];
+    view.contacts[i].mean_point_m += (contact.point_m - view.contacts[i].mean_point_m) / n;
   }
   return view;
 }

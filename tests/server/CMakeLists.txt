@@ -1,5 +1,6 @@
 gaitforge_add_test(server_logic_tests
-  SOURCES game_test.cpp roster_test.cpp beam_test.cpp config_test.cpp
+  SOURCES game_test.cpp roster_test.cpp beam_test.cpp config_test.cpp fouls_test.cpp safe_reposition_test.cpp
+          scoring_rules_test.cpp
   LIBS gaitforge_server
   SANITIZE TIMEOUT 60)
 

@@ -1,6 +1,7 @@
-// Game state and the referee's play-mode rules (WORLD.md §5), as plain logic over plain data:
-// the server hands in what the world looks like after a physics step and applies the orders
-// that come back. No sockets, no physics.
+// Game state and the referee (WORLD.md §5), as plain logic over plain data: the server hands in
+// what the world looks like after a physics step and applies the orders that come back. The
+// play-mode rules are here; fouls, scoring restrictions and safe repositioning have their own
+// files. No sockets, no physics.
 #pragma once
 
 #include <optional>
@@ -8,46 +9,17 @@
 
 #include <Eigen/Core>
 
+#include "gaitforge/server/field_view.hpp"
+#include "gaitforge/server/fouls.hpp"
 #include "gaitforge/server/play_mode.hpp"
+#include "gaitforge/server/scoring_rules.hpp"
 #include "gaitforge/server/settings.hpp"
 
 namespace gaitforge::server {
 
-struct PlayerOnField {
-  TeamSide side = TeamSide::none;
-  int unum = 0;
-  Eigen::Vector3d torso_m = Eigen::Vector3d::Zero();
-};
-
-struct BallTouch {
-  TeamSide side = TeamSide::none;
-  int unum = 0;
-};
-
-// The world after a physics step, as the referee needs it. Only players with a team.
-struct FieldView {
-  Eigen::Vector3d ball_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d ball_velocity_m_s = Eigen::Vector3d::Zero();
-  std::vector<PlayerOnField> players;
-  std::vector<BallTouch> touches;  // robots in contact with the ball in the last step
-};
-
-// Move a player's torso horizontally to `xy_m` (height and heading kept).
-struct PlayerMove {
-  TeamSide side = TeamSide::none;
-  int unum = 0;
-  Eigen::Vector2d xy_m = Eigen::Vector2d::Zero();
-};
-
-// What the server must do to the world: put the ball at rest somewhere, move players.
-struct RefereeOrders {
-  std::optional<Eigen::Vector3d> ball_m;
-  std::vector<PlayerMove> moves;
-};
-
 class Game {
  public:
-  Game(const RuleSettings& rules, const FieldSettings& field);
+  Game(const RuleSettings& rules, const FieldSettings& field, double step_s = 0.02);
 
   PlayMode play_mode() const { return mode_; }
   double game_time_s() const { return time_s_; }
@@ -56,7 +28,8 @@ class Game {
   int score_right() const { return score_right_; }
 
   // One cycle after the physics step: the clock runs (except in BeforeKickOff and GameOver),
-  // then, with the referee on, the rules of the current play mode.
+  // then, with the referee on, the rules of the current play mode and the fouls. Every move
+  // that comes back is already safely repositioned.
   RefereeOrders update(const FieldView& view, double step_s);
 
   // Trainer commands (PROTOCOL.md §8.4).
@@ -72,6 +45,13 @@ class Game {
   // PROTOCOL.md §5.7 holds.
   bool request_pass(TeamSide side, const Eigen::Vector3d& torso_m, const FieldView& view);
 
+  // The trainer's (repos): the player goes beside the field as after a send-off (PROTOCOL.md
+  // §8.4), safely placed; nothing if the player is not in the view.
+  RefereeOrders repos(const FieldView& view, TeamSide side, int unum);
+
+  // What monitors see as pass_mode_score_wait_left/right (PROTOCOL.md §8.2).
+  std::optional<double> pass_mode_score_wait_s(TeamSide side) const;
+
  private:
   void enter(PlayMode mode);
   double time_in_mode_s() const { return time_s_ - mode_since_s_; }
@@ -83,8 +63,16 @@ class Game {
   RefereeOrders during_goal_pause(const FieldView& view);
   RefereeOrders during_play(const FieldView& view);
   RefereeOrders during_pass_mode(const FieldView& view);
+  RefereeOrders play_mode_rules(const FieldView& view, double step_s);
+  // PlayOn and pass modes: the kick taker's second touch, goals and the ball leaving the field.
+  std::optional<RefereeOrders> judge_play(const FieldView& view);
   // Goal or ball out: the new play mode and the ball placement; nullopt while the ball is in.
   std::optional<RefereeOrders> judge_ball(const FieldView& view);
+  RefereeOrders award_goal_kick(TeamSide team);
+  RefereeOrders award_corner_kick(TeamSide team, double ball_y_m);
+  RefereeOrders award_free_kick(TeamSide team, const Eigen::Vector3d& ball_m);
+  // Safe repositioning of every move, in order; the foul judge learns who was moved.
+  RefereeOrders finalise(const FieldView& view, RefereeOrders orders);
   void keep_on_own_half(const FieldView& view, TeamSide kicking, RefereeOrders& orders) const;
   void clear_around_ball(const FieldView& view, const Eigen::Vector3d& ball, TeamSide keep_away,
                          RefereeOrders& orders) const;
@@ -104,7 +92,8 @@ class Game {
   Eigen::Vector3d ball_in_field_m_ = Eigen::Vector3d::Zero();  // last position inside the field
   std::optional<Eigen::Vector3d> set_piece_ball_m_;  // where a set piece holds the ball
   double waited_before_kick_off_s_ = 0.0;
-  double pass_ended_at_s_[2] = {-1e9, -1e9};  // per side, left then right
+  FoulJudge fouls_;
+  ScoringRules scoring_;
 };
 
 }  // namespace gaitforge::server

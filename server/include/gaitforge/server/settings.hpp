@@ -58,7 +58,8 @@ struct FieldSettings {
 };
 
 struct RuleSettings {
-  // Off = no play-mode rules (kick-off, out, set pieces, goals); the trial switch.
+  // Off = no play-mode rules (kick-off, out, set pieces, goals), no fouls, no scoring
+  // restrictions; the trial switch.
   bool referee = true;
   bool self_collision_freeze = true;  // stays on with the referee off (WORLD.md §5.10)
   double self_collision_frozen_s = 1.0;
@@ -81,6 +82,28 @@ struct RuleSettings {
   double pass_mode_max_ball_dist_m = 0.5;
   double pass_mode_max_ball_speed_m_s = 0.05;
   double pass_mode_retry_wait_s = 3.0;
+  double pass_mode_score_wait_s = 10.0;
+  // Automatic referee (WORLD.md §5.7).
+  bool use_charging = true;
+  double charging_min_speed_m_s = 0.4;
+  double charging_min_ball_speed_angle_deg = 30.0;
+  double charging_min_delta_dist_m = 0.05;
+  double charging_min_delta_angle_deg = 15.0;
+  double charging_immunity_s = 1.0;
+  double charging_collision_min_s = 0.2;
+  double charging_max_ball_rules_dist_m = 1.0;
+  double charging_min_coll_ball_dist_m = 0.1;
+  double charging_min_collision_speed_m_s = 0.2;
+  int max_touch_group_size = 2;
+  bool touching_foul_beam_penalty = false;
+  int max_players_inside_own_area = 3;
+  bool illegal_defence_beam_penalty = false;
+  double not_standing_max_s = 30.0;
+  double goalie_not_standing_max_s = 60.0;
+  double ground_max_s = 15.0;
+  double goalie_ground_max_s = 30.0;
+  double foul_hold_s = 0.5;
+  int max_num_safe_reposition_attempts = 100;
 };
 
 struct LogSettings {
