@@ -127,6 +127,54 @@ TEST(ServerMonitorPort, TrainerCommandsMoveBallAndRobotAndSetThePlayMode) {
   EXPECT_EQ(monitor.scene.state().play_mode, 3);  // PlayOn
 }
 
+TEST(ServerMonitorPort, AFoulIsReportedToMonitorsAndTheOffenderMovedOutOfItsArea) {
+  Settings settings = test_settings();
+  settings.rules.max_players_inside_own_area = 0;  // one defender in the area is one too many
+  RunningServer server(settings);
+  Monitor monitor(server.monitor_port());
+  ASSERT_TRUE(monitor.next());
+  SyncedAgent agent(server.agent_port(), "(init (unum 3)(teamname Reds))");
+  for (int i = 0; i < 6; ++i) ASSERT_TRUE(agent.step());
+  monitor.client.send_frame("(agent (team Left)(unum 3)(move -14 0 0.4 -90))(playMode PlayOn)");
+  std::vector<protocol::Foul> fouls;
+  for (int i = 0; i < 20; ++i) {
+    ASSERT_TRUE(agent.step());
+    if (i % 2 == 1) {
+      ASSERT_TRUE(monitor.next());
+      const auto& seen = monitor.scene.state().fouls;
+      fouls.insert(fouls.end(), seen.begin(), seen.end());
+    }
+  }
+  ASSERT_EQ(fouls.size(), 1u);
+  EXPECT_EQ(fouls[0], (protocol::Foul{1, 2, 1, 3}));  // illegal defence, left 3
+  const auto robot = protocol::find_agent(monitor.scene, protocol::FieldSide::left, 3);
+  ASSERT_TRUE(robot.has_value());
+  const auto torso = protocol::translation(protocol::robot_meshes(monitor.scene, *robot).front().body_world);
+  EXPECT_NEAR(torso[0], -15.0 + 1.8 + 0.4, 0.05);  // just outside the front edge
+  EXPECT_NEAR(torso[1], 0.0, 0.05);
+}
+
+TEST(ServerMonitorPort, MonitorsSeeThePassModeScoreWait) {
+  RunningServer server(test_settings());
+  Monitor monitor(server.monitor_port());
+  ASSERT_TRUE(monitor.next());
+  SyncedAgent agent(server.agent_port(), "(init (unum 3)(teamname Reds))");
+  for (int i = 0; i < 6; ++i) ASSERT_TRUE(agent.step());
+  monitor.client.send_frame("(playMode pass_left)");
+  // PassModeDuration 4 s, then PlayOn with the wait running.
+  for (int i = 0; i < 220; ++i) {
+    ASSERT_TRUE(agent.step());
+    if (i % 2 == 1) {
+      ASSERT_TRUE(monitor.next());
+    }
+  }
+  EXPECT_EQ(monitor.scene.state().play_mode, 3);  // PlayOn
+  ASSERT_TRUE(monitor.scene.state().pass_mode_score_wait_left_s.has_value());
+  EXPECT_GT(*monitor.scene.state().pass_mode_score_wait_left_s, 9.0);
+  EXPECT_LT(*monitor.scene.state().pass_mode_score_wait_left_s, 10.0);
+  EXPECT_FALSE(monitor.scene.state().pass_mode_score_wait_right_s.has_value());
+}
+
 TEST(ServerMonitorPort, BeamActsBeforeKickOffButNotInPlayOn) {
   RunningServer server(test_settings());
   Monitor monitor(server.monitor_port());
