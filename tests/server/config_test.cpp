@@ -59,6 +59,40 @@ TEST(ServerConfigFile, TheShippedDefaultFileIsValidAndHoldsTheDefaults) {
   EXPECT_EQ(settings.field.width_m, defaults.field.width_m);
 }
 
+TEST(ServerConfigFile, TheAutomaticRefereesParametersAreSettable) {
+  Settings settings;
+  const auto error = apply_config_text(R"(
+[rules]
+use_charging = false
+charging_min_speed_m_s = 0.5
+charging_immunity_s = 2
+max_touch_group_size = 3
+max_players_inside_own_area = 4
+goalie_ground_max_s = 40
+foul_hold_s = 1
+max_num_safe_reposition_attempts = 7
+pass_mode_score_wait_s = 5
+)", "r.toml", settings);
+  ASSERT_FALSE(error.has_value()) << *error;
+  EXPECT_FALSE(settings.rules.use_charging);
+  EXPECT_EQ(settings.rules.charging_min_speed_m_s, 0.5);
+  EXPECT_EQ(settings.rules.charging_immunity_s, 2.0);
+  EXPECT_EQ(settings.rules.max_touch_group_size, 3);
+  EXPECT_EQ(settings.rules.max_players_inside_own_area, 4);
+  EXPECT_EQ(settings.rules.goalie_ground_max_s, 40.0);
+  EXPECT_EQ(settings.rules.foul_hold_s, 1.0);
+  EXPECT_EQ(settings.rules.max_num_safe_reposition_attempts, 7);
+  EXPECT_EQ(settings.rules.pass_mode_score_wait_s, 5.0);
+
+  Settings shipped;
+  ASSERT_FALSE(apply_config_file(GAITFORGE_SOURCE_DIR "/configs/server/default.toml", shipped).has_value());
+  const RuleSettings defaults;
+  EXPECT_EQ(shipped.rules.charging_min_ball_speed_angle_deg, defaults.charging_min_ball_speed_angle_deg);
+  EXPECT_EQ(shipped.rules.charging_min_coll_ball_dist_m, defaults.charging_min_coll_ball_dist_m);
+  EXPECT_EQ(shipped.rules.not_standing_max_s, defaults.not_standing_max_s);
+  EXPECT_EQ(shipped.rules.max_num_safe_reposition_attempts, 100);
+}
+
 Settings parse(std::vector<const char*> args) {
   args.insert(args.begin(), "gaitforge-server");
   auto parsed = parse_command_line(static_cast<int>(args.size()), args.data());
