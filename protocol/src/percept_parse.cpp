@@ -112,7 +112,7 @@ struct Reader {
     if (!ax.valid() || !is_name(ax.head(), "ax")) ax = detail::find_list(list, "ax");
     if (!n.valid() || n.size() < 2 || !n.child(1).is_atom() || !detail::read_value(ax, mode, j.angle_deg)) return false;
     const NodeRef name = n.child(1);
-    if (name.node().escaped || j.name != name.text()) detail::assign_atom(name, j.name);
+    if (name.node().escaped || !is_name(j.name, name.text())) detail::assign_atom(name, j.name);
     ++used;
     return true;
   }

@@ -56,6 +56,7 @@ AtomBounds atom_bounds(const char* begin, const char* end) {
 
 const char* skip_plain_atom_bytes(const char* p, AtomBounds bounds) {
   if (p <= bounds.stop) {
+#pragma GCC unroll 4
     while (kPlainAtomByte[static_cast<unsigned char>(*p)]) ++p;
     return p;
   }
@@ -141,17 +142,19 @@ Status parse_sexp(std::string_view frame, Document& doc, const SexpLimits& limit
 
   const AtomBounds atoms = atom_bounds(begin, end);
   const char* p = begin;
+  // An unquoted atom from p, which is a plain atom byte.
+  const auto read_atom = [&]() __attribute__((always_inline)) {
+    const char* const start = p;
+    p = skip_plain_atom_bytes(p + 1, atoms);
+    bool escaped = false;
+    if (p < end && *p == '\\') [[unlikely]] p = scan_escapes(p, atoms, escaped);
+    add(start, static_cast<std::size_t>(p - start), NodeKind::atom).escaped = escaped;
+    if (p < end && *p == ' ') ++p;  // most atoms are followed by one space
+  };
   while (p < end) {
-    const ByteClass kind = class_of(*p);
-    if (kind == ByteClass::atom) {  // most tokens
-      const char* const start = p;
-      p = skip_plain_atom_bytes(p + 1, atoms);
-      bool escaped = false;
-      if (p < end && *p == '\\') [[unlikely]] p = scan_escapes(p, atoms, escaped);
-      add(start, static_cast<std::size_t>(p - start), NodeKind::atom).escaped = escaped;
-    } else if (kind == ByteClass::space) {
-      ++p;
-    } else if (kind == ByteClass::open) {
+    // Parentheses by value, the rest by class: no table load before the commonest tokens.
+    const char c = *p;
+    if (c == '(') {
       if (depth >= max_depth) [[unlikely]] return finish(p, "nesting too deep");
       if (depth == 0) root_start = count;
       add(p, 1, NodeKind::list).first_child = list;
@@ -161,7 +164,8 @@ Status parse_sexp(std::string_view frame, Document& doc, const SexpLimits& limit
       children = 0;
       ++depth;
       ++p;
-    } else if (kind == ByteClass::close) {
+      if (p < end && class_of(*p) == ByteClass::atom) read_atom();  // the usual head
+    } else if (c == ')') {
       if (depth == 0) [[unlikely]] return finish(p, "unbalanced ')'");
       Node& closed = nodes[list];
       closed.text = std::string_view(closed.text.data(), static_cast<std::size_t>(p + 1 - closed.text.data()));
@@ -175,6 +179,10 @@ Status parse_sexp(std::string_view frame, Document& doc, const SexpLimits& limit
         children = nodes[parent].child_count;
         list = parent;
       }
+      ++p;
+    } else if (const ByteClass kind = class_of(c); kind == ByteClass::atom) {
+      read_atom();
+    } else if (kind == ByteClass::space) {
       ++p;
     } else {
       switch (kind) {

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <array>
-#include <cstring>
 #include <string>
 #include <string_view>
 
@@ -17,19 +16,26 @@ using NodeRef = Document::NodeRef;
 // The slow path of read_double: anything but a two-decimal number.
 bool read_double_slow(std::string_view atom, NumberMode mode, double& out);
 
+// The atom text's number per `mode`. False if not numeric in strict mode.
+inline bool read_number(std::string_view atom, NumberMode mode, double& out) {
+  return parse_two_decimals(atom, out) || read_double_slow(atom, mode, out);
+}
+
 // The atom's number per `mode`. False if `node` is not an atom, or not numeric in strict mode.
 inline bool read_double(NodeRef node, NumberMode mode, double& out) {
-  if (!node.valid() || !node.is_atom()) return false;
-  if (parse_two_decimals(node.text(), out)) return true;
-  return read_double_slow(node.text(), mode, out);
+  return node.valid() && node.is_atom() && read_number(node.text(), mode, out);
 }
 
 bool read_int(NodeRef node, NumberMode mode, int& out);
 
-// a == name, for the literal names the parsers look for: inlined, a length test and then a
-// memcmp of known size the compiler expands in place (std::string_view's == may be a call).
-[[gnu::always_inline]] inline bool is_name(std::string_view a, std::string_view name) {
-  return a.size() == name.size() && std::memcmp(a.data(), name.data(), name.size()) == 0;
+// a == b for the short names of predicates and perceptors, in place: std::string_view's ==
+// calls memcmp for most lengths, which costs more than these few bytes.
+[[gnu::always_inline]] inline bool is_name(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (a[i] != b[i]) return false;
+  }
+  return true;
 }
 
 // The first child list of `list` whose head atom is `name`, or an invalid NodeRef.
@@ -44,6 +50,16 @@ bool read_int(NodeRef node, NumberMode mode, int& out);
 template <std::size_t N>
 bool read_values(NodeRef named_list, NumberMode mode, std::array<double, N>& out) {
   if (!named_list.valid() || named_list.size() < N + 1) return false;
+  // Nodes are in preorder and an atom is one node, so after an atom head the values, if they
+  // are atoms, are the next N nodes: no sibling links to follow.
+  const Node* const head = &named_list.node() + 1;
+  if (head->kind == NodeKind::atom) {
+    for (std::size_t i = 0; i < N; ++i) {
+      const Node& value = head[1 + i];
+      if (value.kind != NodeKind::atom || !read_number(value.text, mode, out[i])) return false;
+    }
+    return true;
+  }
   NodeRef at = named_list.child(1);
   for (std::size_t i = 0; i < N; ++i, at = at.next()) {
     if (!read_double(at, mode, out[i])) return false;
