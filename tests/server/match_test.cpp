@@ -212,5 +212,38 @@ TEST(ServerMatch, SelectThenAgentPosMovesTheSelectedRobot) {
   EXPECT_NEAR(truth.torso.position_m.y(), 3.0, 0.01);
 }
 
+TEST(ServerMatch, AnIncapableRobotIsLiftedAndPutBesideTheFieldStillLying) {
+  Settings settings;
+  settings.rules.goalie_ground_max_s = settings.rules.goalie_not_standing_max_s = 0.5;
+  Fixture f(settings);
+  f.match.trainer_frame("(playMode PlayOn)");
+  const sim::RobotId robot = *f.match.robot_of(f.id);
+  auto torso = [&] { return sim::robot_truth(f.match.world(), robot).torso; };
+  // Folded at the hips it falls over.
+  int cycle = 0;
+  for (; cycle < 300 && torso().position_m.z() >= 0.15; ++cycle) {
+    f.match.agent_frame(f.id, "(lle3 -6)(rle3 -6)(lle4 6)(rle4 6)");
+    f.match.step();
+  }
+  ASSERT_LT(torso().position_m.z(), 0.15) << "the robot did not fall";
+  f.match.agent_frame(f.id, "(lle3 0)(rle3 0)(lle4 0)(rle4 0)");
+  Eigen::Matrix3d lying = torso().rotation;
+  bool lifted = false;
+  for (int i = 0; i < 200 && !lifted; ++i) {
+    lying = torso().rotation;
+    f.match.step();
+    lifted = torso().position_m.z() > 0.9;
+  }
+  ASSERT_TRUE(lifted) << "not sent off after 0.5 s on the ground";
+  // One physics step of settling lies between the two.
+  EXPECT_LT((torso().rotation - lying).norm(), 0.2) << "lifted rigidly, tilt kept";
+  const double lying_up = lying.col(2).z();
+  EXPECT_LT(lying_up, 0.7) << "the torso lies";
+  for (int i = 0; i < 60 && std::abs(torso().position_m.y()) < 10.0; ++i) f.match.step();
+  EXPECT_NEAR(std::abs(torso().position_m.y()), 10.5, 0.05);
+  EXPECT_NEAR(torso().position_m.x(), -0.6 * (7 - 1), 0.05);
+  EXPECT_LT(torso().rotation.col(2).z(), 0.7) << "placed beside the field as it was, not stood up";
+}
+
 }  // namespace
 }  // namespace gaitforge::server
