@@ -545,7 +545,8 @@ void Match::step() {
       ++it;
     }
   }
-  apply_orders(game_.update(field_view(), sim::kStepS));
+  // Without the referee the game only keeps the clock: the view would be built for nothing.
+  apply_orders(game_.update(settings_.rules.referee ? field_view() : FieldView{}, sim::kStepS));
   if (settings_.rules.self_collision_freeze) {
     if (game_paused(game_.play_mode())) {
       lift_all_freezes();
