@@ -6,6 +6,7 @@ namespace gaitforge::protocol {
 namespace {
 
 using detail::is_name;
+using detail::is_named_pair;
 using detail::NodeRef;
 
 // A See's storage survives between frames, and so do its players' part lists, so steady-state
@@ -105,14 +106,22 @@ struct Reader {
   bool joint(NodeRef list, Percept& out, std::size_t& used) const {
     if (used == out.joints.size()) out.joints.emplace_back();
     JointAngle& j = out.joints[used];
-    // The common layout (HJ (n name) (ax value)) directly; find_list for any other order.
-    NodeRef n = list.child(1);
-    NodeRef ax = n.valid() ? n.next() : NodeRef{};
-    if (!n.valid() || !is_name(n.head(), "n")) n = detail::find_list(list, "n");
-    if (!ax.valid() || !is_name(ax.head(), "ax")) ax = detail::find_list(list, "ax");
-    if (!n.valid() || n.size() < 2 || !n.child(1).is_atom() || !detail::read_value(ax, mode, j.angle_deg)) return false;
-    const NodeRef name = n.child(1);
-    if (name.node().escaped || !is_name(j.name, name.text())) detail::assign_atom(name, j.name);
+    // The layout every server sends, (HJ (n name) (ax value)), straight from the nodes after
+    // the head (preorder: L+2 is (n name), L+5 is (ax value)); anything else by name.
+    const Node* name = nullptr;
+    const Node* const hj = &list.node();
+    if (list.size() == 3 && is_named_pair(hj + 2, "n") && is_named_pair(hj + 5, "ax")) {
+      if (!detail::read_number(hj[7].text, mode, j.angle_deg)) return false;
+      name = hj + 4;
+    } else {
+      NodeRef n = list.child(1);
+      NodeRef ax = n.valid() ? n.next() : NodeRef{};
+      if (!n.valid() || !is_name(n.head(), "n")) n = detail::find_list(list, "n");
+      if (!ax.valid() || !is_name(ax.head(), "ax")) ax = detail::find_list(list, "ax");
+      if (!n.valid() || n.size() < 2 || !n.child(1).is_atom() || !detail::read_value(ax, mode, j.angle_deg)) return false;
+      name = &n.child(1).node();
+    }
+    if (name->escaped || !is_name(j.name, name->text)) detail::assign_atom(*name, j.name);
     ++used;
     return true;
   }

@@ -37,13 +37,13 @@ bool read_atom_value(NodeRef named_list, std::string& out) {
   return true;
 }
 
-void assign_atom(NodeRef atom, std::string& out) {
-  if (!atom.node().escaped) {
-    out.assign(atom.text());
+void assign_atom(const Node& atom, std::string& out) {
+  if (!atom.escaped) {
+    out.assign(atom.text);
     return;
   }
   std::string scratch;
-  out.assign(unescape(atom.node(), scratch));
+  out.assign(unescape(atom, scratch));
 }
 
 }  // namespace gaitforge::protocol::detail

@@ -38,6 +38,13 @@ bool read_int(NodeRef node, NumberMode mode, int& out);
   return true;
 }
 
+// `list` is (name atom): a list of exactly two atoms, the first `name`. Its children are the two
+// nodes after it.
+inline bool is_named_pair(const Node* list, std::string_view name) {
+  return list->kind == NodeKind::list && list->child_count == 2 && list[1].kind == NodeKind::atom &&
+         is_name(list[1].text, name) && list[2].kind == NodeKind::atom;
+}
+
 // The first child list of `list` whose head atom is `name`, or an invalid NodeRef.
 [[gnu::always_inline]] inline NodeRef find_list(NodeRef list, std::string_view name) {
   for (NodeRef child : list.children()) {
@@ -76,6 +83,7 @@ bool read_int_value(NodeRef named_list, NumberMode mode, int& out);
 bool read_atom_value(NodeRef named_list, std::string& out);
 
 // Atom text with escapes resolved, copied into `out`.
-void assign_atom(NodeRef atom, std::string& out);
+void assign_atom(const Node& atom, std::string& out);
+inline void assign_atom(NodeRef atom, std::string& out) { assign_atom(atom.node(), out); }
 
 }  // namespace gaitforge::protocol::detail
