@@ -63,6 +63,20 @@ struct Monitor {
   protocol::MonitorScene scene;
 };
 
+// `cycles` agent cycles, the monitor's frame (every second cycle) applied after each; the fouls
+// of those frames appended to `fouls`.
+bool run_watched(SyncedAgent& agent, Monitor& monitor, int cycles, std::vector<protocol::Foul>* fouls = nullptr) {
+  for (int i = 0; i < cycles; ++i) {
+    if (!agent.step()) return false;
+    if (i % 2 == 1) {
+      if (!monitor.next()) return false;
+      const auto& seen = monitor.scene.state().fouls;
+      if (fouls != nullptr) fouls->insert(fouls->end(), seen.begin(), seen.end());
+    }
+  }
+  return true;
+}
+
 TEST(ServerMonitorPort, FullFrameOnConnectThenDeltasOfTheSameTreeAndAFullFrameForANewAgent) {
   RunningServer server(test_settings());
   Monitor monitor(server.monitor_port());
@@ -106,12 +120,7 @@ TEST(ServerMonitorPort, TrainerCommandsMoveBallAndRobotAndSetThePlayMode) {
   for (int i = 0; i < 6; ++i) ASSERT_TRUE(agent.step());
   // Written before the agent's (syn): takes effect in the cycle that syn releases.
   monitor.client.send_frame("(ball (pos 3 -2 0.042))(agent (team Left)(unum 3)(move -5 1 0.4 -90))(playMode PlayOn)");
-  for (int i = 0; i < 10; ++i) {
-    ASSERT_TRUE(agent.step());
-    if (i % 2 == 1) {
-      ASSERT_TRUE(monitor.next());
-    }
-  }
+  ASSERT_TRUE(run_watched(agent, monitor, 10));
   const auto ball = protocol::find_ball(monitor.scene);
   ASSERT_TRUE(ball.has_value());
   const auto ball_at = protocol::translation(monitor.scene.nodes()[*ball].world);
@@ -137,14 +146,7 @@ TEST(ServerMonitorPort, AFoulIsReportedToMonitorsAndTheOffenderMovedOutOfItsArea
   for (int i = 0; i < 6; ++i) ASSERT_TRUE(agent.step());
   monitor.client.send_frame("(agent (team Left)(unum 3)(move -14 0 0.4 -90))(playMode PlayOn)");
   std::vector<protocol::Foul> fouls;
-  for (int i = 0; i < 20; ++i) {
-    ASSERT_TRUE(agent.step());
-    if (i % 2 == 1) {
-      ASSERT_TRUE(monitor.next());
-      const auto& seen = monitor.scene.state().fouls;
-      fouls.insert(fouls.end(), seen.begin(), seen.end());
-    }
-  }
+  ASSERT_TRUE(run_watched(agent, monitor, 20, &fouls));
   ASSERT_EQ(fouls.size(), 1u);
   EXPECT_EQ(fouls[0], (protocol::Foul{1, 2, 1, 3}));  // illegal defence, left 3
   const auto robot = protocol::find_agent(monitor.scene, protocol::FieldSide::left, 3);
@@ -161,13 +163,7 @@ TEST(ServerMonitorPort, MonitorsSeeThePassModeScoreWait) {
   SyncedAgent agent(server.agent_port(), "(init (unum 3)(teamname Reds))");
   for (int i = 0; i < 6; ++i) ASSERT_TRUE(agent.step());
   monitor.client.send_frame("(playMode pass_left)");
-  // PassModeDuration 4 s, then PlayOn with the wait running.
-  for (int i = 0; i < 220; ++i) {
-    ASSERT_TRUE(agent.step());
-    if (i % 2 == 1) {
-      ASSERT_TRUE(monitor.next());
-    }
-  }
+  ASSERT_TRUE(run_watched(agent, monitor, 220));  // PassModeDuration 4 s, then PlayOn with the wait running
   EXPECT_EQ(monitor.scene.state().play_mode, 3);  // PlayOn
   ASSERT_TRUE(monitor.scene.state().pass_mode_score_wait_left_s.has_value());
   EXPECT_GT(*monitor.scene.state().pass_mode_score_wait_left_s, 9.0);
