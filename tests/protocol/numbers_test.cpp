@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -57,6 +60,25 @@ TEST(protocol_numbers, FastPathAgreesWithFullParser) {
     char text[32];
     std::snprintf(text, sizeof text, "%.2f", static_cast<double>(cents) / 100.0);
     EXPECT_EQ(to_double_lenient(text), std::strtod(text, nullptr)) << text;
+  }
+}
+
+TEST(protocol_numbers, EveryDecimalShapeAgreesWithStrtod) {
+  // The two-decimal fast path, the general plain-decimal path and the full parser must give
+  // strtod's bits for every shape, including the lengths where one path hands over to the next.
+  const char* const formats[] = {"%.2f", "%+.2f", "%.1f", "%.3f", "%.0f", "%.6f", "%.2e"};
+  const double magnitudes[] = {0.0, 0.004, 0.005, 0.015, 0.125, 1.0, 9.995, 61.32, 179.99, 12345.675,
+                               9999999999999.99, 12345678901234.56, 123456789012345.6, 4.37114e-08};
+  for (const char* format : formats) {
+    for (const double magnitude : magnitudes) {
+      for (const double value : {magnitude, -magnitude}) {
+        char text[64];
+        std::snprintf(text, sizeof text, format, value);
+        const double expected = std::strtod(text, nullptr);
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(to_double_lenient(text)), std::bit_cast<std::uint64_t>(expected)) << text;
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(*to_double_strict(text)), std::bit_cast<std::uint64_t>(expected)) << text;
+      }
+    }
   }
 }
 
