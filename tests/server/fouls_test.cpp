@@ -239,6 +239,43 @@ TEST(ServerFouls, IllegalDefenceNeverPutsThePlayerIntoTheGoalMouth) {
   EXPECT_GE(std::abs(out.moves[0].xy_m.y()), 2.1 / 2.0 + 0.4);
 }
 
+TEST(ServerFouls, AGoalieComingIntoAFullAreaSendsOutTheDefenderFarthestFromGoal) {
+  FieldView view;
+  view.ball_m = {0.0, 0.0, 0.042};
+  view.players = {standing(TeamSide::left, 2, -14.0, -2.0), standing(TeamSide::left, 3, -14.0, 0.0),
+                  standing(TeamSide::left, 4, -14.5, 2.0), standing(TeamSide::left, 1, -12.0, 0.0)};
+  FoulJudge judge(RuleSettings{}, FieldSettings{}, kStep);
+  RefereeOrders before;
+  judge.judge(view, before);
+  EXPECT_TRUE(before.fouls.empty());
+  view.players[3].torso_m.x() = -14.8;  // the goalie comes in: four inside
+  RefereeOrders orders;
+  judge.judge(view, orders);
+  ASSERT_EQ(orders.fouls.size(), 1u);
+  EXPECT_EQ(orders.fouls[0].type, FoulType::illegal_defence);
+  EXPECT_EQ(orders.fouls[0].unum, 2);  // 2.24 m from the goal centre, the farthest
+  ASSERT_EQ(orders.moves.size(), 1u);
+  EXPECT_DOUBLE_EQ(orders.moves[0].xy_m.x(), -12.8);
+}
+
+TEST(ServerFouls, AGoalieJoiningATouchGroupPutsItsTeammateOut) {
+  FieldView view;
+  view.ball_m = {5.0, 5.0, 0.042};
+  view.players = {standing(TeamSide::left, 1, -0.3, 0.0), standing(TeamSide::left, 2, 0.0, 0.0),
+                  standing(TeamSide::right, 5, 0.3, 0.0)};
+  view.contacts = {{{TeamSide::left, 2}, {TeamSide::right, 5}, {0.15, 0.0, 0.3}}};
+  FoulJudge judge(RuleSettings{}, FieldSettings{}, kStep);
+  RefereeOrders pair;
+  judge.judge(view, pair);
+  EXPECT_TRUE(pair.fouls.empty());
+  view.contacts.push_back({{TeamSide::left, 1}, {TeamSide::left, 2}, {-0.15, 0.0, 0.3}});
+  RefereeOrders orders;
+  judge.judge(view, orders);
+  ASSERT_EQ(orders.fouls.size(), 1u);
+  EXPECT_EQ(orders.fouls[0].type, FoulType::touching);
+  EXPECT_EQ(orders.fouls[0].unum, 2);
+}
+
 TEST(ServerFouls, IncapableAfterTheGroundAndNotStandingTimesGoalieLonger) {
   struct Case {
     int unum;
