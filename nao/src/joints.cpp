@@ -68,11 +68,13 @@ std::optional<JointId> joint_by_effector(std::string_view effector) {
 
 double max_speed_rad_s(JointId id, int robot_type) {
   // NAO_MODEL.md §6: type 2 trades ankle-roll speed for ankle-pitch speed.
+  const bool ankle_pitch = id == l_ankle_pitch || id == r_ankle_pitch;
+  const bool ankle_roll = id == l_ankle_roll || id == r_ankle_roll;
   if (robot_type == 2) {
-    if (id == l_ankle_pitch || id == r_ankle_pitch) return 8.80667;
-    if (id == l_ankle_roll || id == r_ankle_roll) return 3.47234;
+    if (ankle_pitch) return 8.80667;
+    if (ankle_roll) return 3.47234;
   }
-  return kMaxSpeedRadS;
+  return ankle_pitch || ankle_roll ? kAnkleMaxSpeedRadS : kMaxSpeedRadS;
 }
 
 }  // namespace gaitforge::nao

@@ -208,6 +208,16 @@ bool place_robot(World& world, RobotId robot, const Placement& where) {
   return true;
 }
 
+bool beam_robot(World& world, RobotId robot, const Placement& where) {
+  if (!finite(where)) return false;
+  Robot& r = robot_ref(world.state(), robot);
+  if (!r.acc_sample_taken) {
+    sample_accelerometer(r);
+    r.acc_sample_taken = true;
+  }
+  return place_robot(world, robot, where);
+}
+
 bool move_robot(World& world, RobotId robot, const Eigen::Vector3d& torso_position_m) {
   if (!torso_position_m.allFinite()) return false;
   Robot& r = robot_ref(world.state(), robot);

@@ -13,22 +13,15 @@ void add_drag(dBodyID body, double linear, double angular) {
   dBodyAddTorque(body, -angular * w[0], -angular * w[1], -angular * w[2]);
 }
 
-// Accelerometer::PrePhysicsUpdate: the finite difference of the torso velocity since the last
-// sample, minus gravity, in the torso frame.
-void sample_accelerometer(Robot& r) {
-  const dBodyID torso = r.parts.front().body;
-  const Eigen::Vector3d v = to_eigen(dBodyGetLinearVel(torso));
-  Eigen::Vector3d acc = (v - r.last_torso_velocity_m_s) / kStepS;
-  r.last_torso_velocity_m_s = v;
-  acc.z() += kGravityM_s2;
-  r.acc_m_s2 = rotation_of(torso).transpose() * acc;
-}
-
 void pre_step(World::State& s) {
   for (auto& r : s.robots) {
     if (!r) continue;
     for (auto& p : r->parts) add_drag(p.body, kRobotLinearDrag, kRobotAngularDrag);
-    sample_accelerometer(*r);
+    if (r->acc_sample_taken) {
+      r->acc_sample_taken = false;
+    } else {
+      sample_accelerometer(*r);
+    }
   }
   add_drag(s.ball_body, kBallLinearDrag, kBallAngularDrag);
 }
@@ -72,6 +65,17 @@ void update_frp(World::State& s) {
 }
 
 }  // namespace
+
+// The finite difference of the torso velocity since the last sample, minus gravity, in the torso
+// frame.
+void sample_accelerometer(Robot& r) {
+  const dBodyID torso = r.parts.front().body;
+  const Eigen::Vector3d v = to_eigen(dBodyGetLinearVel(torso));
+  Eigen::Vector3d acc = (v - r.last_torso_velocity_m_s) / kStepS;
+  r.last_torso_velocity_m_s = v;
+  acc.z() += kGravityM_s2;
+  r.acc_m_s2 = rotation_of(torso).transpose() * acc;
+}
 
 void advance_solver(World::State& s) {
   switch (s.config.solver) {

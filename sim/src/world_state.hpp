@@ -66,6 +66,9 @@ struct Robot {
   // Accelerometer: the torso velocity of the previous sample and the latest reading.
   Eigen::Vector3d last_torso_velocity_m_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d acc_m_s2 = Eigen::Vector3d::Zero();
+  // The next step takes no sample: a new robot's sensor joins after its first step's pre-physics
+  // update, and beam_robot has already taken that step's sample.
+  bool acc_sample_taken = true;
   std::array<ForceResistance, kFrpSensorCount> frp{};
   std::array<int, kFrpSensorCount> frp_part{-1, -1, -1, -1};  // index into parts, -1: absent
 };
@@ -129,6 +132,9 @@ void collide(World::State& s);
 
 // The one place the solver is chosen (WORLD.md §1: SimSpark's exact dWorldStep).
 void advance_solver(World::State& s);
+
+// The accelerometer's sample of one step (Accelerometer::PrePhysicsUpdate).
+void sample_accelerometer(Robot& r);
 
 // Destroys the robot's ODE objects (the slot is emptied by the caller).
 void destroy_robot(Robot& robot);

@@ -42,7 +42,11 @@ TEST(NaoJoints, MirroredRangesOfTheSpec) {
 }
 
 TEST(NaoJoints, SpeedClampPerType) {
-  EXPECT_DOUBLE_EQ(nao::max_speed_rad_s(nao::JointId::l_knee, 0), 6.1395);
+  // The scene files' 351.77 deg/s for all but the ankles, which take the type table's values.
+  EXPECT_NEAR(nao::max_speed_rad_s(nao::JointId::l_knee, 0), 6.1395447, 1e-7);
+  EXPECT_DOUBLE_EQ(nao::max_speed_rad_s(nao::JointId::neck_yaw, 2), nao::kMaxSpeedRadS);
+  EXPECT_DOUBLE_EQ(nao::max_speed_rad_s(nao::JointId::l_toe, 4), nao::kMaxSpeedRadS);
+  EXPECT_DOUBLE_EQ(nao::max_speed_rad_s(nao::JointId::l_ankle_pitch, 0), 6.1395);
   EXPECT_DOUBLE_EQ(nao::max_speed_rad_s(nao::JointId::l_ankle_pitch, 2), 8.80667);
   EXPECT_DOUBLE_EQ(nao::max_speed_rad_s(nao::JointId::r_ankle_roll, 2), 3.47234);
   EXPECT_DOUBLE_EQ(nao::max_speed_rad_s(nao::JointId::r_ankle_roll, 3), 6.1395);

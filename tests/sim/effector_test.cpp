@@ -12,7 +12,7 @@ namespace {
 
 using J = nao::JointId;
 
-constexpr float kMax = 6.1395f;
+constexpr auto kMax = static_cast<float>(nao::kMaxSpeedRadS);
 
 struct Robot0 {
   World world;
@@ -155,6 +155,40 @@ TEST(SimEffector, PlacementKeepsThePoseAndStopsTheRobot) {
   EXPECT_LT(t.torso_velocity_m_s.norm(), 1e-12);
   EXPECT_NEAR(read_sensors(world, id).angle_deg[static_cast<std::size_t>(nao::index(J::l_shoulder_pitch))],
               shoulder, 1e-9);
+}
+
+double acc_z(const World& world, RobotId id) { return read_sensors(world, id).acc_m_s2.z(); }
+
+TEST(SimEffector, ANewRobotsAccelerometerStartsAfterItsFirstStep) {
+  World world;
+  const RobotId id = *add_robot(world, 0);
+  step(world);
+  EXPECT_EQ(read_sensors(world, id).acc_m_s2, Eigen::Vector3d::Zero());  // no sample yet
+  step(world);
+  EXPECT_NEAR(acc_z(world, id), 0, 0.05);  // free fall from rest reads no acceleration
+}
+
+TEST(SimEffector, BeamSamplesBeforeItStopsTheRobotWhilePlacingSamplesAfter) {
+  // Two robots falling side by side for 3 steps, then stopped in the air at the same height.
+  World world;
+  const RobotId beamed = *add_robot(world, 0, {{-2, 0, 1.5}, 0});
+  const RobotId placed = *add_robot(world, 0, {{2, 0, 1.5}, 0});
+  for (int k = 0; k < 3; ++k) step(world);
+  ASSERT_TRUE(beam_robot(world, beamed, {{-2, 0, 1.0}, 0}));
+  ASSERT_TRUE(place_robot(world, placed, {{2, 0, 1.0}, 0}));
+  step(world);
+  EXPECT_NEAR(acc_z(world, beamed), 0, 0.05);  // the fall before the beam
+  EXPECT_NEAR(acc_z(world, placed), 3 * kGravityM_s2, 0.1);  // stopped from 2 steps' fall speed
+  step(world);
+  // One step's fall from rest against the 3 steps' fall speed sampled before the beam.
+  EXPECT_NEAR(acc_z(world, beamed), 3 * kGravityM_s2, 0.1);
+  EXPECT_NEAR(acc_z(world, placed), 0, 0.05);  // falling again
+  // Beaming twice before a step samples once.
+  ASSERT_TRUE(beam_robot(world, beamed, {{-2, 0, 1.0}, 0}));
+  ASSERT_TRUE(beam_robot(world, beamed, {{-2, 0, 1.0}, 0}));
+  step(world);
+  EXPECT_NEAR(acc_z(world, beamed), 0, 0.05);
+  EXPECT_FALSE(beam_robot(world, beamed, {{std::nan(""), 0, 1.0}, 0}));
 }
 
 // A robot fallen on the ground, still sliding: tilted, turned, its joints bent.

@@ -71,18 +71,21 @@ Replay replay_recording(const std::string& name, int robot_type) {
   const auto replies = read_lines(name + ".sent.txt");
   World world;
   const RobotId robot = *add_robot(world, robot_type);
-  for (int i = 0; i < 3; ++i) step(world);
-  // The recorded beam landed at (-2.99, 0.03) facing -7.5 deg off +x (fixtures/README.md).
-  place_robot(world, robot, {{-2.99, 0.03, 0.4}, -97.5});
+  step(world);  // the cycle that builds the robot; its percept is not in the recording
   Replay out;
-  for (std::size_t k = 0; k + 4 <= frames.size(); ++k) {
-    const std::size_t reply = k + 2;  // 1-based
-    if (reply <= replies.size())
-      for (const auto& c : parse_commands(replies[reply - 1]))
-        set_joint_velocity(world, robot, c.joint, c.velocity_rad_s);
+  for (std::size_t cycle = 1; cycle <= frames.size(); ++cycle) {
+    if (cycle >= 3) {
+      const std::string& reply = replies[cycle - 3];
+      // Init acts before the accelerometer's sample: the first left player's line-up place
+      // (WORLD.md §5.3).
+      if (reply.find("(init ") != std::string::npos) place_robot(world, robot, {{-14.2, 9.2, 0.4}, -90});
+      // The recorded beam landed at (-2.99, 0.03) facing -7.5 deg off +x (fixtures/README.md).
+      if (reply.find("(beam ") != std::string::npos) beam_robot(world, robot, {{-2.99, 0.03, 0.4}, -97.5});
+      for (const auto& c : parse_commands(reply)) set_joint_velocity(world, robot, c.joint, c.velocity_rad_s);
+    }
     step(world);
     out.simulated.push_back(read_sensors(world, robot));
-    out.recorded.push_back(parse_percept(frames[k + 3]));
+    out.recorded.push_back(parse_percept(frames[cycle - 1]));
   }
   return out;
 }

@@ -34,11 +34,11 @@ RecordedPercept parse_percept(const std::string& frame);
 // The hinge commands of one reply line, in order.
 std::vector<Command> parse_commands(const std::string& reply);
 
-// Replays a recording made as fixtures/README.md describes (scene, init, beam to (-3, 0), then
-// one reply per percept): the robot falls for three steps from the spawn pose, is placed like the
-// beam, and then each step applies the reply the real server applied in it. Percept i (1-based,
-// i >= 6) of the recording describes the state after step i - 4 here; the reply to percept k acts
-// in step k - 2 (a command first shows two percepts later).
+// Replays a recording made as fixtures/README.md describes (scene, init after the first percept,
+// beam to (-3, 0) with the next reply, then one reply per percept), cycle by cycle from the
+// robot's creation: percept k (1-based) of the recording describes the state after step k + 1
+// here (the creation step's percept is not sent), and the reply to percept k acts in step k + 3,
+// the init before the accelerometer's sample, the beam after it.
 struct Replay {
   std::vector<RecordedPercept> recorded;  // recorded[k] pairs with simulated[k]
   std::vector<RobotSensors> simulated;

@@ -3,6 +3,7 @@
 // up to the print; the tolerances below allow a little more for ODE builds that round differently.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "fixture.hpp"
@@ -22,10 +23,8 @@ constexpr double kRelativeTol = 0.01;
 void expect_matches(const Replay& r, const std::string& name) {
   ASSERT_FALSE(r.recorded.empty());
   double worst_angle = 0, worst_imu = 0, worst_frp = 0;
-  // The first six steps (the placement's drop and the landing) are left out: real-time mode put
-  // one extra percept among them, from a cycle with no physics step (e.g. ACC exactly 9.81 while
-  // falling), so they do not pair one to one; from then on every recorded cycle pairs with a step.
-  for (std::size_t k = 6; k < r.recorded.size(); ++k) {
+  // Every percept, from the first one (the fall from the spawn pose) on.
+  for (std::size_t k = 0; k < r.recorded.size(); ++k) {
     const auto& rec = r.recorded[k];
     const auto& sim = r.simulated[k];
     for (const auto& [perceptor, angle] : rec.angle_deg) {
@@ -66,26 +65,45 @@ void expect_matches(const Replay& r, const std::string& name) {
 // including the robot falling over and the knee bouncing in its stop.
 TEST(SimReplay, JointStepsMatchTheRecording) {
   const Replay r = test::replay_recording("joints", 0);
-  ASSERT_EQ(r.recorded.size(), 418u);
+  ASSERT_EQ(r.recorded.size(), 421u);
   expect_matches(r, "joints");
 }
+
+// rest.txt's first percepts: the fall from the spawn pose, the stop at init, the fall from the
+// line-up place, the beam and the landing, exact up to the printed two decimals.
+TEST(SimReplay, SpawnInitAndBeamReadTheRecordedAccelerationEveryCycle) {
+  const Replay r = test::replay_recording("rest", 0);
+  ASSERT_GE(r.recorded.size(), 12u);
+  double largest = 0;
+  for (std::size_t k = 0; k < 12; ++k) {
+    for (int a = 0; a < 3; ++a) {
+      const auto axis = static_cast<std::size_t>(a);
+      EXPECT_NEAR(r.simulated[k].acc_m_s2[a], r.recorded[k].acc_m_s2[axis], 0.0051) << "percept " << k + 1;
+      EXPECT_NEAR(r.simulated[k].gyro_deg_s[a], r.recorded[k].gyro_deg_s[axis], 0.0051) << "percept " << k + 1;
+      largest = std::max(largest, std::abs(r.recorded[k].acc_m_s2[axis]));
+    }
+  }
+  EXPECT_GT(largest, 2 * kGravityM_s2);  // the stops and the landing are among them
+}
+
+TEST(SimReplay, RestMatchesTheRecording) { expect_matches(test::replay_recording("rest", 0), "rest"); }
 
 TEST(SimReplay, VelocityStepMovesAsRecorded) {
   const Replay r = test::replay_recording("joints", 0);
   const auto knee = static_cast<std::size_t>(nao::index(nao::JointId::l_knee));
-  // (lle4 -1) acts in steps 60..79: 1 rad/s = 1.146 deg per cycle.
-  for (std::size_t k = 60; k < 80; ++k) {
+  // (lle4 -1) acts in steps 63..82: 1 rad/s = 1.146 deg per cycle.
+  for (std::size_t k = 63; k < 83; ++k) {
     const double moved = r.simulated[k].angle_deg[knee] - r.simulated[k - 1].angle_deg[knee];
     EXPECT_NEAR(moved, -1.146, 0.01) << k;
   }
-  // (lle4 8) is clamped to 6.1395 rad/s: 7.04 deg per cycle, never faster, until the stop at +1.
+  // (lle4 8) is clamped to 6.13954 rad/s: 7.04 deg per cycle, never faster, until the stop at +1.
   double fastest = 0;
-  for (std::size_t k = 359; k < r.simulated.size(); ++k)
+  for (std::size_t k = 362; k < r.simulated.size(); ++k)
     fastest = std::max(fastest, std::abs(r.simulated[k].angle_deg[knee] - r.simulated[k - 1].angle_deg[knee]));
-  EXPECT_NEAR(r.simulated[360].angle_deg[knee] - r.simulated[359].angle_deg[knee], 7.035, 0.01);
-  EXPECT_LE(fastest, 6.1395 * kStepS * 180 / 3.14159265358979 + 1e-3);
-  EXPECT_GT(r.simulated[363].angle_deg[knee], 1.0);  // past the stop at +1 ...
-  EXPECT_LT(r.simulated[364].angle_deg[knee], r.simulated[363].angle_deg[knee]);  // ... bounced back
+  EXPECT_NEAR(r.simulated[363].angle_deg[knee] - r.simulated[362].angle_deg[knee], 7.035, 0.01);
+  EXPECT_LE(fastest, nao::kMaxSpeedRadS * kStepS * 180 / 3.14159265358979 + 1e-3);
+  EXPECT_GT(r.simulated[366].angle_deg[knee], 1.0);  // past the stop at +1 ...
+  EXPECT_LT(r.simulated[367].angle_deg[knee], r.simulated[366].angle_deg[knee]);  // ... bounced back
 }
 
 class SimReplayTypes : public ::testing::TestWithParam<int> {};
@@ -93,7 +111,7 @@ class SimReplayTypes : public ::testing::TestWithParam<int> {};
 TEST_P(SimReplayTypes, KneeStepMatchesTheRecording) {
   const int type = GetParam();
   const Replay r = test::replay_recording("hetero_type" + std::to_string(type), type);
-  ASSERT_EQ(r.recorded.size(), 98u);
+  ASSERT_EQ(r.recorded.size(), 101u);
   if (type == 4) {
     EXPECT_EQ(r.recorded.back().angle_deg.count("llj7"), 1u);
     EXPECT_EQ(r.recorded.back().angle_deg.size(), 24u);

@@ -39,8 +39,12 @@ struct JointSpec {
   double high_deg;  // high stop
 };
 
-// The standard clamp of every hinge effector (351.77 deg/s).
-inline constexpr double kMaxSpeedRadS = 6.1395;
+// The clamp the scene files give every hinge: 351.77 deg/s, converted with their own pi
+// (rsg/agent/nao/naoleg.rsg etc.: $PI * (351.77 / 180)) = 6.1395447 rad/s.
+inline constexpr double kMaxSpeedRadS = 3.14159265 * (351.77 / 180.0);
+// The ankle pitch and roll take the robot type table's value instead (naorobottypes.rb); type 2
+// has its own (max_speed_rad_s).
+inline constexpr double kAnkleMaxSpeedRadS = 6.1395;
 // Motor torque limit (dParamFMax) of every hinge.
 inline constexpr double kMotorMaxForceNm = 10.0;
 

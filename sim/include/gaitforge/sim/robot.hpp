@@ -51,6 +51,13 @@ int robot_type(const World& world, RobotId robot);
 // command or a contact wakes it. A non-finite position or yaw changes nothing and returns false.
 bool place_robot(World& world, RobotId robot, const Placement& where);
 
+// The beam effector's placement: place_robot, but taking the accelerometer's sample of the next
+// step first, as the real server's beam effector runs after the accelerometer in the pre-physics
+// update. So the next step's ACC still shows the velocity change before the beam, and the step
+// after it compares with the velocity before the beam. (Init, the trainer and the referee move a
+// robot before the sample: place_robot, move_robot.)
+bool beam_robot(World& world, RobotId robot, const Placement& where);
+
 // Moves the robot as the referee's repositioning and the trainer's agent pos do: every body is
 // translated by one vector that takes the torso centre to `torso_position_m`; every body keeps its
 // rotation (tilt and heading) bit for bit, so the joint angles stay; all linear and angular

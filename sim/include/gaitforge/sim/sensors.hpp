@@ -28,7 +28,8 @@ struct RobotSensors {
   // GYR: torso angular velocity in the torso frame.
   Eigen::Vector3d gyro_deg_s = Eigen::Vector3d::Zero();
   // ACC: (v - v_prev)/dt - g in the torso frame, sampled in the pre-step of the last step (one
-  // step stale); (0, 0, 9.81) at rest.
+  // step stale); (0, 0, 9.81) at rest, (0, 0, 0) in free fall. A new robot's first step takes no
+  // sample (it reads 0; the next compares with zero velocity), see also beam_robot.
   Eigen::Vector3d acc_m_s2 = Eigen::Vector3d::Zero();
   // HJ: hinge angle per joint, indexed by nao::index(JointId); 0 for joints the type lacks.
   std::array<double, nao::kJointCount> angle_deg{};

@@ -62,10 +62,10 @@ const WorldConfig& config(const World& world);
 
 // Advances the world by one cycle (kStepS), in SimSpark's order: the pending robot placements
 // are already realised (place_robot acts at once); pre-step drag forces on every robot body and
-// the ball; accelerometer sampling; collision detection (at most 4 contacts per geom pair,
-// surface mixing of WORLD.md §2); one solver step of kStepS; foot-pressure (FRP) accumulation from
-// that step's contact forces; contact joints emptied. Motor velocities set by set_joint_velocity
-// persist across steps.
+// the ball; accelerometer sampling (skipped for a robot in its first step and after beam_robot);
+// collision detection (at most 4 contacts per geom pair, surface mixing of WORLD.md §2); one
+// solver step of kStepS; foot-pressure (FRP) accumulation from that step's contact forces; contact
+// joints emptied. Motor velocities set by set_joint_velocity persist across steps.
 void step(World& world);
 
 // Steps taken since the world was created.
