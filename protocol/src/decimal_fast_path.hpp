@@ -39,8 +39,8 @@ inline bool parse_two_decimals(std::string_view s, double& value) {
   return true;
 }
 
-// "[+-]digits[.digits]" with at most 15 digits, by the same exact division; the two-decimal
-// shape first. False for anything else (exponents, hex, inf, ...), which needs the full parser.
-bool parse_simple_decimal(std::string_view s, double& value);
+// "[+-]digits[.digits]" with at most 15 digits (monitor and agent numbers), by the same exact
+// division. False for anything else (exponents, hex, inf, ...), which needs the full parser.
+bool parse_plain_decimal(std::string_view s, double& value);
 
 }  // namespace gaitforge::protocol::detail

@@ -32,8 +32,7 @@ const char* from_chars_like_strtod(const char* first, const char* last, double& 
 
 namespace detail {
 
-bool parse_simple_decimal(std::string_view s, double& value) {
-  if (parse_two_decimals(s, value)) return true;
+bool parse_plain_decimal(std::string_view s, double& value) {
   constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
   const char* p = s.data();
   const char* const end = p + s.size();
@@ -61,7 +60,7 @@ bool parse_simple_decimal(std::string_view s, double& value) {
 
 double to_double_lenient(std::string_view atom) {
   double value = 0.0;
-  if (detail::parse_simple_decimal(atom, value)) return value;
+  if (detail::parse_two_decimals(atom, value) || detail::parse_plain_decimal(atom, value)) return value;
   const char* p = atom.data();
   const char* const end = p + atom.size();
   bool negative = false;
@@ -79,7 +78,7 @@ double to_double_lenient(std::string_view atom) {
 
 std::optional<double> to_double_strict(std::string_view atom) {
   double value = 0.0;
-  if (detail::parse_simple_decimal(atom, value)) return value;
+  if (detail::parse_two_decimals(atom, value) || detail::parse_plain_decimal(atom, value)) return value;
   const char* p = atom.data();
   const char* const end = p + atom.size();
   if (p < end && *p == '+') ++p;

@@ -13,12 +13,12 @@ namespace gaitforge::protocol::detail {
 
 using NodeRef = Document::NodeRef;
 
-// The slow path of read_double: anything but a two-decimal number.
+// The slow path of read_double: anything but a plain decimal.
 bool read_double_slow(std::string_view atom, NumberMode mode, double& out);
 
 // The atom text's number per `mode`. False if not numeric in strict mode.
 inline bool read_number(std::string_view atom, NumberMode mode, double& out) {
-  return parse_two_decimals(atom, out) || read_double_slow(atom, mode, out);
+  return parse_two_decimals(atom, out) || parse_plain_decimal(atom, out) || read_double_slow(atom, mode, out);
 }
 
 // The atom's number per `mode`. False if `node` is not an atom, or not numeric in strict mode.
