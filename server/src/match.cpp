@@ -223,7 +223,7 @@ void Match::build_body(Agent& agent, int robot_type) {
   }
   agent.robot = robot;
   agent.robot_type = robot_type;
-  agent.percepts = 0;
+  agent.percepts = -1;  // the real server sends no percept for the cycle that builds the robot
   needs_full_frame_ = true;
   spdlog::info("agent {}: body of robot type {} built", agent.id, robot_type);
 }
@@ -269,7 +269,7 @@ void Match::realise_beam(Agent& agent, const protocol::BeamCommand& beam) {
     warn_once(agent, "beam", "beam to a non-finite position ignored");
     return;
   }
-  sim::place_robot(world_, *agent.robot, {placed->torso_m, placed->yaw_deg});
+  sim::beam_robot(world_, *agent.robot, {placed->torso_m, placed->yaw_deg});
 }
 
 void Match::realise_pending(Agent& agent) {

@@ -25,6 +25,10 @@ protocol::Vec3 vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 }  // namespace
 
 void Match::generate_percept(Agent& agent) {
+  if (agent.percepts < 0) {
+    ++agent.percepts;
+    return;
+  }
   const sim::RobotId robot = *agent.robot;
   protocol::Percept p;
   p.time_s = time_s();

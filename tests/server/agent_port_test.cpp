@@ -120,11 +120,12 @@ TEST(ServerAgentPort, SyncModeRunsExactlyOneCycleForEachSyn) {
     ++received;
     agent.send_frame("(syn)");
   }
-  // The cycle that built the body and the one that sent the first percept needed no syn.
-  ASSERT_TRUE(server.wait_cycles(kSyns + 2));
+  // Three cycles needed no syn: the one that built the body (it sends no percept, as recorded),
+  // the one that made the first percept, and the one that sent it.
+  ASSERT_TRUE(server.wait_cycles(kSyns + 3));
   EXPECT_TRUE(agent.receive(1000ms).has_value());
   EXPECT_FALSE(agent.receive(300ms).has_value());
-  EXPECT_EQ(server.stats().cycles.load(), kSyns + 2);
+  EXPECT_EQ(server.stats().cycles.load(), kSyns + 3);
 }
 
 TEST(ServerAgentPort, NoCycleRunsBeforeTheFirstScene) {

@@ -262,17 +262,22 @@ TEST(ServerMonitorPort, KillRemovesTheRobotAndKillsimStopsTheServer) {
   ASSERT_TRUE(pump(victim, other, 8));
   monitor.client.send_frame("(kill (team Left)(unum 4))");
   ASSERT_TRUE(pump(victim, other, 10));
-  for (int i = 0; i < 4; ++i) {
+  // Frames sent before the kill may still be queued: read on until the scene shows the other
+  // player without the victim.
+  const auto killed_shown = [&] {
+    return !protocol::find_agent(monitor.scene, protocol::FieldSide::left, 4).has_value() &&
+           protocol::find_agent(monitor.scene, protocol::FieldSide::left, 5).has_value();
+  };
+  for (int frame = 0; frame < 40 && !killed_shown(); ++frame) {
     ASSERT_TRUE(other.step());
     ASSERT_TRUE(other.step());
     ASSERT_TRUE(monitor.next());
   }
-  // The killed agent keeps its socket but has no body: no percepts, not in the scene.
+  EXPECT_TRUE(killed_shown());
+  // The killed agent keeps its socket but has no body: no percepts.
   int late_percepts = 0;
   while (victim.client.receive(200ms)) ++late_percepts;
   EXPECT_LE(late_percepts, 1);
-  EXPECT_FALSE(protocol::find_agent(monitor.scene, protocol::FieldSide::left, 4).has_value());
-  EXPECT_TRUE(protocol::find_agent(monitor.scene, protocol::FieldSide::left, 5).has_value());
   monitor.client.send_frame("(killsim)");
   EXPECT_TRUE(monitor.client.wait_closed(3000ms));
 }
