@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <variant>
 #include <vector>
@@ -18,6 +19,8 @@ using Target = std::variant<double*, bool*, int*, std::uint32_t*>;
 struct Key {
   std::string_view name;
   Target target;
+  // Integer keys only: the largest value accepted (default: what the target type holds).
+  std::int64_t max_integer = std::numeric_limits<std::int64_t>::max();
 };
 
 struct Section {
@@ -76,7 +79,8 @@ std::vector<Section> sections_of(Settings& s) {
         {"ground_max_s", &s.rules.ground_max_s},
         {"goalie_ground_max_s", &s.rules.goalie_ground_max_s},
         {"foul_hold_s", &s.rules.foul_hold_s},
-        {"max_num_safe_reposition_attempts", &s.rules.max_num_safe_reposition_attempts}}},
+        // Each attempt tries more candidate places than the last: a bound keeps a move quick.
+        {"max_num_safe_reposition_attempts", &s.rules.max_num_safe_reposition_attempts, 10'000}}},
       {"field",
        {{"length_m", &s.field.length_m},
         {"width_m", &s.field.width_m},
@@ -102,8 +106,8 @@ std::string where(const std::string& source, const toml::node& node) {
   return fmt::format("{}:{}", source, node.source().begin.line);
 }
 
-// Stores `node` into `target`, or says why it cannot.
-std::optional<std::string> store(const toml::node& node, Target target) {
+// Stores `node` into `key`'s target, or says why it cannot.
+std::optional<std::string> store(const toml::node& node, const Key& key) {
   return std::visit(
       [&](auto* out) -> std::optional<std::string> {
         using T = std::remove_pointer_t<decltype(out)>;
@@ -122,12 +126,13 @@ std::optional<std::string> store(const toml::node& node, Target target) {
         } else {
           if (!node.is_integer()) return "expected an integer";
           const std::int64_t v = node.as_integer()->get();
-          if (v < 0 || v > std::int64_t{1} << 31) return "expected an integer in [0, 2^31]";
+          const std::int64_t max = std::min<std::int64_t>(key.max_integer, std::numeric_limits<T>::max());
+          if (v < 0 || v > max) return fmt::format("expected an integer in [0, {}]", max);
           *out = static_cast<T>(v);
         }
         return std::nullopt;
       },
-      target);
+      key.target);
 }
 
 }  // namespace
@@ -160,7 +165,7 @@ std::optional<std::string> apply_config_text(std::string_view text, const std::s
         return fmt::format("{}: [{}] {}: unknown key", where(source_name, value), section_name.str(),
                            key_name.str());
       }
-      if (auto error = store(value, key->target)) {
+      if (auto error = store(value, *key)) {
         return fmt::format("{}: [{}] {}: {}", where(source_name, value), section_name.str(),
                            key_name.str(), *error);
       }

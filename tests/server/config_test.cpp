@@ -49,6 +49,27 @@ TEST(ServerConfigFile, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error->rfind("s.toml:2:", 0), 0u) << *error;
 }
 
+TEST(ServerConfigFile, IntegersOutsideTheirTypeOrBoundAreRejected) {
+  Settings settings;
+  // 2^31 would wrap an int to its most negative value: every contact a touching foul.
+  auto error = apply_config_text("[rules]\nmax_touch_group_size = 2147483648\n", "i.toml", settings);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(*error, "i.toml:2: [rules] max_touch_group_size: expected an integer in [0, 2147483647]");
+  EXPECT_EQ(settings.rules.max_touch_group_size, 2);
+  error = apply_config_text("[rules]\nmax_num_safe_reposition_attempts = 10001\n", "i.toml", settings);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(*error, "i.toml:2: [rules] max_num_safe_reposition_attempts: expected an integer in [0, 10000]");
+  error = apply_config_text("[rules]\nmax_num_safe_reposition_attempts = 10000\n"
+                            "max_players_inside_own_area = 2147483647\n[limits]\nmax_frame_bytes = 4294967295\n",
+                            "i.toml", settings);
+  ASSERT_FALSE(error.has_value()) << *error;
+  EXPECT_EQ(settings.rules.max_num_safe_reposition_attempts, 10000);
+  EXPECT_EQ(settings.network.max_frame_bytes, 4294967295u);
+  error = apply_config_text("[limits]\nmax_frame_bytes = 4294967296\n", "i.toml", settings);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(*error, "i.toml:2: [limits] max_frame_bytes: expected an integer in [0, 4294967295]");
+}
+
 TEST(ServerConfigFile, TheShippedDefaultFileIsValidAndHoldsTheDefaults) {
   Settings settings;
   const auto error = apply_config_file(GAITFORGE_SOURCE_DIR "/configs/server/default.toml", settings);
