@@ -19,8 +19,6 @@ constexpr double kLiftStartM = 1.0;
 constexpr double kLiftPerCycleM = 0.01;
 constexpr int kGoalie = 1;
 
-int slot(TeamSide side) { return side == TeamSide::right ? 1 : 0; }
-
 // |angle of v - angle of `towards`| in degrees, in [0, 180].
 double angle_between_deg(const Eigen::Vector2d& v, const Eigen::Vector2d& towards) {
   double a = std::atan2(v.y(), v.x()) - std::atan2(towards.y(), towards.x());
@@ -117,7 +115,7 @@ void FoulJudge::count_states(const FieldView& view) {
     p.inside_own_area = own_penalty_area(seen.side, field_).contains(xy(seen)) && !enforceable(key);
     if (!enforceable(key)) goal_distance[i] = 1000.0;
     if (p.inside_own_area) {
-      ++inside_own_area_[slot(seen.side)];
+      ++inside_own_area_[team_slot(seen.side)];
       // The goalie counts as nearest; players who just came in are not candidates for removal.
       const Eigen::Vector2d own_goal(seen.side == TeamSide::right ? field_.length_m / 2.0 : -field_.length_m / 2.0, 0.0);
       if (seen.unum == kGoalie) {
@@ -251,7 +249,7 @@ void FoulJudge::penalise_illegal_defence(const PlayerOnField& offender, RefereeO
   Player& p = player({offender.side, offender.unum});
   ++p.foul_cycles;
   p.foul = FoulType::illegal_defence;
-  --inside_own_area_[slot(offender.side)];
+  --inside_own_area_[team_slot(offender.side)];
   if (rules_.illegal_defence_beam_penalty) return;
   // Just outside the nearest edge of the area, out of the goal mouth.
   const PenaltyArea area = own_penalty_area(offender.side, field_);
@@ -275,7 +273,7 @@ void FoulJudge::penalise_illegal_defence(const PlayerOnField& offender, RefereeO
 
 void FoulJudge::judge_positions(const FieldView& view, RefereeOrders& orders) {
   for (const TeamSide side : {TeamSide::left, TeamSide::right}) {
-    const int team = slot(side);
+    const int team = team_slot(side);
     const Player* goalie = players_.count({side, kGoalie}) ? &players_.at({side, kGoalie}) : nullptr;
     const bool goalie_just_entered = goalie && goalie->inside_own_area && !goalie->was_inside_own_area;
     std::vector<int> unums;

@@ -63,15 +63,10 @@ void Game::update_clock(double step_s) {
   if (!clock_stopped(mode_)) time_s_ += step_s;
 }
 
-void Game::note_touches(const FieldView& view) {
-  if (!view.touches.empty()) last_touch_ = view.touches.back();
-}
-
 RefereeOrders Game::update(const FieldView& view, double step_s) {
   update_clock(step_s);
-  note_touches(view);
-  if (!rules_.referee) return {};
   scoring_.note_touches(view, time_s_);
+  if (!rules_.referee) return {};
   fouls_.record_velocities(view);
   RefereeOrders orders = play_mode_rules(view, step_s);
   if (game_paused(mode_)) {
@@ -199,11 +194,11 @@ RefereeOrders Game::during_kick_off(const FieldView& view) {
   scoring_.reset_kick_checks();
   scoring_.kick_off_running();
   if (!view.touches.empty()) {
-    if (view.connected_agents > 2) scoring_.kick_taken(last_touch_, true, true);
+    if (view.connected_agents > 2) scoring_.kick_taken(scoring_.last_touch(), true, true);
     enter(PlayMode::play_on);
     return {};
   }
-  if (time_in_mode_s() >= rules_.drop_ball_time_s) return drop_ball(view);
+  if (time_in_mode_s() >= rules_.drop_ball_time_s) return drop_ball_orders(view);
   RefereeOrders orders;
   if (!rules_.start_any_field_position) keep_on_own_half(view, team_of(mode_), orders);
   return orders;
@@ -269,16 +264,16 @@ RefereeOrders Game::during_set_piece(const FieldView& view) {
     const bool in_area = std::abs(view.ball_m.x() - goal_line_x) <= field_.penalty_length_m &&
                          std::abs(view.ball_m.y()) <= (field_.penalty_width_m + field_.goal_width_m) / 2.0;
     if (!in_area) {
-      scoring_.kick_taken(last_touch_, false, false);
+      scoring_.kick_taken(scoring_.last_touch(), false, false);
       enter(PlayMode::play_on);
       return {};
     }
   } else if (!view.touches.empty()) {
-    scoring_.kick_taken(last_touch_, is_indirect_kick(mode_), false);
+    scoring_.kick_taken(scoring_.last_touch(), is_indirect_kick(mode_), false);
     enter(PlayMode::play_on);
     return {};
   }
-  if (time_in_mode_s() >= rules_.drop_ball_time_s) return drop_ball(view);
+  if (time_in_mode_s() >= rules_.drop_ball_time_s) return drop_ball_orders(view);
   return {};
 }
 
@@ -312,7 +307,9 @@ void Game::clear_around_ball(const FieldView& view, const Eigen::Vector3d& ball,
   }
 }
 
-RefereeOrders Game::drop_ball(const FieldView& view) {
+RefereeOrders Game::drop_ball(const FieldView& view) { return finalise(view, drop_ball_orders(view)); }
+
+RefereeOrders Game::drop_ball_orders(const FieldView& view) {
   const double r = field_.ball_radius_m;
   const double half_length = field_.length_m / 2.0;
   const double half_width = field_.width_m / 2.0;
@@ -361,11 +358,11 @@ std::optional<RefereeOrders> Game::judge_ball(const FieldView& view) {
       enter(scorer == TeamSide::left ? PlayMode::goal_left : PlayMode::goal_right);
       return orders;
     }
-    return last_touch_.side == defender ? award_corner_kick(opponent(defender), ball.y()) : award_goal_kick(defender);
+    return scoring_.last_touch().side == defender ? award_corner_kick(opponent(defender), ball.y()) : award_goal_kick(defender);
   } else {
     const double x = std::clamp(ball_in_field_m_.x(), -half_length + r, half_length - r);
     orders.ball_m = Eigen::Vector3d(x, std::copysign(half_width - r, ball.y()), r);
-    enter(last_touch_.side == TeamSide::left ? PlayMode::kick_in_right : PlayMode::kick_in_left);
+    enter(scoring_.last_touch().side == TeamSide::left ? PlayMode::kick_in_right : PlayMode::kick_in_left);
   }
   set_piece_ball_m_ = orders.ball_m;
   ball_in_field_m_ = *orders.ball_m;

@@ -43,12 +43,6 @@ bool say_message_valid(std::string_view message) {
   });
 }
 
-// Heading of a torso about z, as sim::Placement counts it (0 = forward along +y).
-double yaw_deg_of(const Eigen::Matrix3d& rotation) {
-  const Eigen::Vector3d forward = rotation.col(1);
-  return std::atan2(-forward.x(), forward.y()) * 180.0 / std::numbers::pi;
-}
-
 }  // namespace
 
 Match::Match(const Settings& settings)
@@ -232,7 +226,10 @@ void Match::realise_init(Agent& agent, const protocol::InitCommand& init) {
   if (agent.side != TeamSide::none) {
     spdlog::warn("agent {}: repeated init; moved to the next line-up place", agent.id);
     const Eigen::Vector2d place = roster_.next_line_up_position(agent.side);
-    move_torso(agent, place.x(), place.y(), settings_.field.agent_radius_m, agent.side == TeamSide::left ? -90.0 : 90.0);
+    if (agent.robot) {
+      sim::place_robot(world_, *agent.robot, {{place.x(), place.y(), settings_.field.agent_radius_m},
+                                              agent.side == TeamSide::left ? -90.0 : 90.0});
+    }
     return;
   }
   const std::string team = init.team_name.value_or("");
@@ -352,16 +349,14 @@ void Match::apply_trainer(const protocol::TrainerCommand& command) {
           }
           Agent* agent = agent_by_ref(c.player);
           if (agent == nullptr) return;
+          if (!agent->robot) return;
           if (c.move) {
             const auto& m = *c.move;
-            if (std::isfinite(m[0]) && std::isfinite(m[1]) && std::isfinite(m[2]) && std::isfinite(m[3])) {
-              move_torso(*agent, m[0], m[1], m[2], m[3]);
-            }
+            sim::place_robot(world_, *agent->robot, {{m[0], m[1], m[2]}, m[3]});
           } else if (c.pos_m) {
+            // Rigidly, as the real trainer's pos: tilt, heading and joint angles kept.
             const auto& p = *c.pos_m;
-            if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) {
-              move_torso(*agent, p[0], p[1], p[2], std::nullopt);
-            }
+            sim::move_robot(world_, *agent->robot, {p[0], p[1], p[2]});
           }
         } else if constexpr (std::is_same_v<T, protocol::SelectPlayer>) {
           if (c.player.unum && *c.player.unum < 0) {
@@ -396,13 +391,6 @@ void Match::apply_trainer(const protocol::TrainerCommand& command) {
       command);
 }
 
-void Match::move_torso(Agent& agent, double x, double y, std::optional<double> z, std::optional<double> yaw_deg) {
-  if (!agent.robot) return;
-  const sim::RobotTruth truth = sim::robot_truth(world_, *agent.robot);
-  sim::place_robot(world_, *agent.robot,
-                   {Eigen::Vector3d(x, y, z.value_or(truth.torso.position_m.z())),
-                    yaw_deg.value_or(yaw_deg_of(truth.torso.rotation))});
-}
 
 void Match::apply_orders(const RefereeOrders& orders) {
   if (orders.ball_m) sim::set_ball(world_, *orders.ball_m);
@@ -455,27 +443,23 @@ FieldView Match::field_view() const {
     const auto who = player_of(contact.robot);
     if (!who) continue;
     if (contact.with_ball) {
-      const bool seen = std::any_of(view.touches.begin(), view.touches.end(), [&](const BallTouch& t) {
-        return t.side == who->side && t.unum == who->unum;
-      });
-      if (!seen) view.touches.push_back(*who);
+      if (std::find(view.touches.begin(), view.touches.end(), *who) == view.touches.end()) view.touches.push_back(*who);
       continue;
     }
     const auto other = player_of(contact.other_robot);
     if (!other) continue;
-    auto same = [](const BallTouch& x, const BallTouch& y) { return x.side == y.side && x.unum == y.unum; };
     std::size_t i = 0;
-    while (i < view.contacts.size() && !((same(view.contacts[i].a, *who) && same(view.contacts[i].b, *other)) ||
-                                         (same(view.contacts[i].a, *other) && same(view.contacts[i].b, *who)))) {
+    while (i < view.contacts.size() && !((view.contacts[i].a == *who && view.contacts[i].b == *other) ||
+                                         (view.contacts[i].a == *other && view.contacts[i].b == *who))) {
       ++i;
     }
     if (i == view.contacts.size()) {
       view.contacts.push_back({*who, *other, Eigen::Vector3d::Zero()});
       points_per_contact.push_back(0);
     }
-    // Running mean of the pair's contact points.
-    const int n = ++points_per_contact[i];
-    view.contacts[i].mean_point_m += (contact.point_m - view.contacts[i].mean_point_m) / n;
+    // Running mean over every contact point of the two players (each geom pair weighs by its points).
+    const int n = points_per_contact[i] += contact.point_count;
+    view.contacts[i].mean_point_m += (contact.point_m - view.contacts[i].mean_point_m) * contact.point_count / n;
   }
   return view;
 }

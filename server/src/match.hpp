@@ -111,7 +111,6 @@ class Match {
   void apply_trainer(const protocol::TrainerCommand& command);
   Agent* agent_by_ref(const protocol::PlayerRef& ref);
   void apply_orders(const RefereeOrders& orders);
-  void move_torso(Agent& agent, double x, double y, std::optional<double> z, std::optional<double> yaw_deg);
   FieldView field_view() const;
   void update_self_collisions();
   void lift_all_freezes();

@@ -8,8 +8,6 @@
 namespace gaitforge::server {
 namespace {
 
-int slot(TeamSide side) { return side == TeamSide::right ? 1 : 0; }
-
 // Does the circle of `radius_m` around `centre_m` reach into the player's box?
 bool circle_meets_box(const Eigen::Vector2d& centre_m, double radius_m, const PlayerOnField& player) {
   const Eigen::Vector2d torso = player.torso_m.head<2>();
@@ -45,14 +43,14 @@ SafeRepositioner::SafeRepositioner(const FieldView& view, const RuleSettings& ru
     const bool inside = player.side != TeamSide::none &&
                         own_penalty_area(player.side, field_).contains(player.torso_m.head<2>());
     started_inside_own_area_.push_back(inside);
-    if (inside) ++inside_own_area_[slot(player.side)];
+    if (inside) ++inside_own_area_[team_slot(player.side)];
   }
 }
 
 bool SafeRepositioner::keep_out_of_area(std::size_t mover, const Eigen::Vector2d& from_m,
                                         Eigen::Vector2d& xy_m) const {
   const PlayerOnField& player = view_.players[mover];
-  const int team = slot(player.side);
+  const int team = team_slot(player.side);
   if (started_inside_own_area_[mover] ||
       inside_own_area_[team] + moved_into_own_area_[team] < rules_.max_players_inside_own_area) {
     return false;
@@ -170,7 +168,7 @@ Eigen::Vector2d SafeRepositioner::place(TeamSide side, int unum, const Eigen::Ve
     xy = target_xy_m;
   }
   const PenaltyArea area = own_penalty_area(side, field_);
-  const int team = slot(side);
+  const int team = team_slot(side);
   if (!started_inside_own_area_[mover] && area.contains(xy)) {
     ++moved_into_own_area_[team];
   } else if (started_inside_own_area_[mover] && !area.contains(xy)) {

@@ -6,12 +6,6 @@ namespace gaitforge::server {
 namespace {
 
 constexpr double kKickDurationS = 0.1;   // touches this soon after the kick are the kick itself
-constexpr double kNoPassModeS = -1000.0;
-
-int slot(TeamSide side) { return side == TeamSide::right ? 1 : 0; }
-
-bool same_player(const BallTouch& a, const BallTouch& b) { return a.side == b.side && a.unum == b.unum; }
-
 }  // namespace
 
 ScoringRules::ScoringRules(const RuleSettings& rules, const FieldSettings& field) : rules_(rules), field_(field) {}
@@ -49,32 +43,33 @@ void ScoringRules::kick_taken(const BallTouch& taker, bool indirect, bool kick_o
 
 bool ScoringRules::last_touch_is_the_kick() const {
   return taker_ && last_touch_ && last_touch_time_s_ - kick_time_s_ < kKickDurationS &&
-         same_player(*last_touch_, *taker_);
+         *last_touch_ == *taker_;
 }
 
 std::optional<TeamSide> ScoringRules::taker_touched_again() {
   if (!check_second_touch_ || !taker_ || last_touch_is_the_kick()) return std::nullopt;
   check_second_touch_ = false;
   indirect_ = false;
-  if (last_touch_ && same_player(*last_touch_, *taker_)) return opponent(taker_->side);
+  if (last_touch_ && *last_touch_ == *taker_) return opponent(taker_->side);
   return std::nullopt;
 }
 
 void ScoringRules::pass_mode_cycle(TeamSide passing, double time_s) {
-  PassRestriction& own = pass_[slot(passing)];
+  PassRestriction& own = pass_[team_slot(passing)];
   const Eigen::Vector3d ball = own.ball_m;
   own = PassRestriction{};
   own.last_time_s = time_s;
   own.ball_m = ball;
-  pass_[slot(opponent(passing))].last_time_s = kNoPassModeS;
+  // Cleared, not forgotten: the opponents' last pass mode still times their retry wait.
+  pass_[team_slot(opponent(passing))].cleared = true;
 }
 
-void ScoringRules::pass_mode_ball(TeamSide passing, const Eigen::Vector3d& ball_m) { pass_[slot(passing)].ball_m = ball_m; }
+void ScoringRules::pass_mode_ball(TeamSide passing, const Eigen::Vector3d& ball_m) { pass_[team_slot(passing)].ball_m = ball_m; }
 
-double ScoringRules::last_pass_mode_s(TeamSide side) const { return pass_[slot(side)].last_time_s; }
+double ScoringRules::last_pass_mode_s(TeamSide side) const { return pass_[team_slot(side)].last_time_s; }
 
 std::optional<double> ScoringRules::pass_score_wait_s(TeamSide side, double time_s) const {
-  const PassRestriction& p = pass_[slot(side)];
+  const PassRestriction& p = pass_[team_slot(side)];
   const double since_s = time_s - p.last_time_s;
   if (since_s >= rules_.pass_mode_score_wait_s || p.cleared) return std::nullopt;
   return rules_.pass_mode_score_wait_s - since_s;
@@ -90,7 +85,7 @@ void ScoringRules::update_pass_clearance(const FieldView& view) {
     }
   }
   if (watched == TeamSide::none) return;
-  PassRestriction& p = pass_[slot(watched)];
+  PassRestriction& p = pass_[team_slot(watched)];
   if (!p.ball_left_circle && (view.ball_m - p.ball_m).head<2>().norm() >= rules_.pass_mode_min_opp_ball_dist_m) {
     p.ball_left_circle = true;
   }

@@ -43,7 +43,7 @@ void record_touch(World::State& s, const GeomTag& a, const GeomTag& b, const dCo
   mean /= n;
   const Robot& r = *s.robots[static_cast<std::size_t>(robot->robot_slot)];
   ContactRecord rec{RobotId{robot->robot_slot}, r.parts[static_cast<std::size_t>(robot->part)].id,
-                    other->kind == GeomKind::ball, RobotId{}, nao::BodyId::torso, mean};
+                    other->kind == GeomKind::ball, RobotId{}, nao::BodyId::torso, mean, n};
   if (!rec.with_ball) {
     const Robot& o = *s.robots[static_cast<std::size_t>(other->robot_slot)];
     rec.other_robot = RobotId{other->robot_slot};

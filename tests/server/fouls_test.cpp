@@ -125,7 +125,8 @@ TEST(ServerFouls, ASentOffPlayerRisesForTheHoldTimeThenStandsBesideTheField) {
   // The foul's own cycle lifted it to 1.02 m; 24 more lifts to 1.26 m, then the placement.
   int lifts = 1;
   double last_z = 1.02;
-  for (int cycle = 0; cycle < 40; ++cycle) {
+  bool placed = false;
+  for (int cycle = 0; cycle < 40 && !placed; ++cycle) {
     RefereeOrders orders;
     judge.record_velocities(view);
     judge.judge(view, orders);
@@ -144,8 +145,9 @@ TEST(ServerFouls, ASentOffPlayerRisesForTheHoldTimeThenStandsBesideTheField) {
     EXPECT_DOUBLE_EQ(move.xy_m.x(), -0.6 * (7 - 2));
     EXPECT_DOUBLE_EQ(move.xy_m.y(), -10.5);  // away from the ball at y = 5
     EXPECT_DOUBLE_EQ(*move.z_m, 0.4);
-    break;
+    placed = true;
   }
+  EXPECT_TRUE(placed) << "the player stands beside the field after the hold";
   RefereeOrders after;
   judge.record_velocities(view);
   judge.judge(view, after);

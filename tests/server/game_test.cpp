@@ -179,6 +179,35 @@ TEST(ServerGame, PassNeedsAStillBallCloseByAndNoOpponentNear) {
   EXPECT_EQ(game.play_mode(), PlayMode::play_on);
 }
 
+TEST(ServerGame, TheOpponentsPassModeLeavesATeamsRetryWaitStanding) {
+  Game game = playing_game();
+  FieldView left_pass = ball_at(1.0, 0.0);
+  left_pass.players = {{TeamSide::left, 1, {0.7, 0.0, 0.4}}, {TeamSide::right, 1, {5.3, 0.0, 0.4}}};
+  ASSERT_TRUE(game.request_pass(TeamSide::left, {0.7, 0.0, 0.4}, left_pass));
+  left_pass.touches = {{TeamSide::left, 1}};
+  game.update(left_pass, kStep);
+  ASSERT_EQ(game.play_mode(), PlayMode::play_on);
+  const double left_ended_s = game.game_time_s();
+  left_pass.touches.clear();
+
+  FieldView right_pass = ball_at(5.0, 0.0);
+  right_pass.players = {{TeamSide::left, 1, {0.7, 0.0, 0.4}}, {TeamSide::right, 1, {5.3, 0.0, 0.4}}};
+  game.update(right_pass, kStep);
+  ASSERT_TRUE(game.request_pass(TeamSide::right, {5.3, 0.0, 0.4}, right_pass));
+  right_pass.touches = {{TeamSide::right, 1}};
+  game.update(right_pass, kStep);
+  ASSERT_EQ(game.play_mode(), PlayMode::play_on);
+
+  for (int i = 0; i < 3; ++i) game.update(left_pass, kStep);
+  EXPECT_FALSE(game.request_pass(TeamSide::left, {0.7, 0.0, 0.4}, left_pass));
+  double allowed_s = -1.0;
+  for (int i = 0; i < 200 && allowed_s < 0.0; ++i) {
+    if (game.request_pass(TeamSide::left, {0.7, 0.0, 0.4}, left_pass)) allowed_s = game.game_time_s();
+    game.update(left_pass, kStep);
+  }
+  EXPECT_NEAR(allowed_s - left_ended_s, 3.0, kStep);
+}
+
 TEST(ServerGame, DropBallKeepsTheBallOutOfThePenaltyAreaAndClearsBothTeams) {
   Game game = playing_game();
   FieldView view = ball_at(14.5, 1.0);
@@ -191,6 +220,18 @@ TEST(ServerGame, DropBallKeepsTheBallOutOfThePenaltyAreaAndClearsBothTeams) {
   // 2.5 m towards +x would be beyond the goal line: moved along y instead.
   EXPECT_DOUBLE_EQ(orders.moves[1].xy_m.x(), 13.5);
   EXPECT_DOUBLE_EQ(orders.moves[1].xy_m.y(), 1.0 - 2.5);
+}
+
+TEST(ServerGame, TheTrainersDropBallRepositionsSafely) {
+  Game game = playing_game();
+  FieldView view = ball_at(0.0, 0.5);
+  // The left player's cleared place, 2.5 m behind the ball, is where a right player stands.
+  view.players = {{TeamSide::left, 1, {0.3, 0.5, 0.4}}, {TeamSide::right, 2, {-2.5, 0.5, 0.4}}};
+  const RefereeOrders orders = game.drop_ball(view);
+  ASSERT_EQ(orders.moves.size(), 1u);
+  EXPECT_EQ(orders.moves[0].unum, 1);
+  const Eigen::Vector2d occupied(-2.5, 0.5);
+  EXPECT_GT((orders.moves[0].xy_m - occupied).norm(), 0.4) << orders.moves[0].xy_m.transpose();
 }
 
 }  // namespace

@@ -212,6 +212,22 @@ TEST(ServerMatch, SelectThenAgentPosMovesTheSelectedRobot) {
   EXPECT_NEAR(truth.torso.position_m.y(), 3.0, 0.01);
 }
 
+TEST(ServerMatch, AgentPosMovesAFallenRobotRigidly) {
+  Fixture f;
+  const sim::RobotId robot = *f.match.robot_of(f.id);
+  auto torso = [&] { return sim::robot_truth(f.match.world(), robot).torso; };
+  for (int cycle = 0; cycle < 300 && torso().position_m.z() >= 0.15; ++cycle) {
+    f.match.agent_frame(f.id, "(lle3 -6)(rle3 -6)(lle4 6)(rle4 6)");
+    f.match.step();
+  }
+  ASSERT_LT(torso().position_m.z(), 0.15) << "the robot did not fall";
+  f.match.trainer_frame("(agent (team Left)(unum 1)(pos -2 3 0.3))");
+  f.match.step();
+  EXPECT_NEAR(torso().position_m.x(), -2.0, 0.05);
+  // Still lying: pos keeps the tilt (move and beam would stand it up).
+  EXPECT_LT(torso().rotation(2, 2), 0.5);
+}
+
 TEST(ServerMatch, AnIncapableRobotIsLiftedAndPutBesideTheFieldStillLying) {
   Settings settings;
   settings.rules.goalie_ground_max_s = settings.rules.goalie_not_standing_max_s = 0.5;

@@ -21,9 +21,11 @@ struct PlayerOnField {
   Eigen::Vector2d box_max_offset_m{0.1, 0.1};
 };
 
+// A player by team and uniform number (who touched the ball, who touched whom).
 struct BallTouch {
   TeamSide side = TeamSide::none;
   int unum = 0;
+  bool operator==(const BallTouch&) const = default;
 };
 
 // Two players whose bodies touched in the last step (teammates or opponents), once per pair,

@@ -37,6 +37,7 @@ class Game {
   // `team` none: the first kick-off of a half by the rule (left first, the other team in the
   // second half), later ones by `coin_toss_left`.
   RefereeOrders kick_off(TeamSide team, bool coin_toss_left);
+  // Every move safely repositioned, as update's.
   RefereeOrders drop_ball(const FieldView& view);
   void set_game_time(double time_s) { time_s_ = time_s; }
   void set_score(int left, int right);
@@ -56,7 +57,6 @@ class Game {
   void enter(PlayMode mode);
   double time_in_mode_s() const { return time_s_ - mode_since_s_; }
   void update_clock(double step_s);
-  void note_touches(const FieldView& view);
   RefereeOrders before_kick_off(const FieldView& view) const;
   RefereeOrders during_kick_off(const FieldView& view);
   RefereeOrders during_set_piece(const FieldView& view);
@@ -73,6 +73,7 @@ class Game {
   RefereeOrders award_free_kick(TeamSide team, const Eigen::Vector3d& ball_m);
   // Safe repositioning of every move, in order; the foul judge learns who was moved.
   RefereeOrders finalise(const FieldView& view, RefereeOrders orders);
+  RefereeOrders drop_ball_orders(const FieldView& view);  // not yet finalised
   void keep_on_own_half(const FieldView& view, TeamSide kicking, RefereeOrders& orders) const;
   void clear_around_ball(const FieldView& view, const Eigen::Vector3d& ball, TeamSide keep_away,
                          RefereeOrders& orders) const;
@@ -88,7 +89,6 @@ class Game {
   int score_right_ = 0;
   int kick_offs_this_half_ = 0;
   TeamSide first_kick_off_ = TeamSide::left;
-  BallTouch last_touch_;
   Eigen::Vector3d ball_in_field_m_ = Eigen::Vector3d::Zero();  // last position inside the field
   std::optional<Eigen::Vector3d> set_piece_ball_m_;  // where a set piece holds the ball
   double waited_before_kick_off_s_ = 0.0;

@@ -16,6 +16,9 @@ inline constexpr int kPlayModeCount = 21;
 
 enum class TeamSide { none, left, right };
 
+// Per-team arrays are indexed left = 0, right = 1.
+inline int team_slot(TeamSide side) { return side == TeamSide::right ? 1 : 0; }
+
 inline TeamSide opponent(TeamSide side) {
   return side == TeamSide::left ? TeamSide::right : side == TeamSide::right ? TeamSide::left : TeamSide::none;
 }

@@ -22,7 +22,7 @@ class ScoringRules {
  public:
   ScoringRules(const RuleSettings& rules, const FieldSettings& field);
 
-  // First in every cycle: the last ball toucher, and whether the kick-off team may score again
+  // First in every cycle (referee or not): the last ball toucher, and whether the kick-off team may score again
   // (the ball touched an opponent, or a teammate outside the centre circle).
   void note_touches(const FieldView& view, double time_s);
 
@@ -51,6 +51,9 @@ class ScoringRules {
   // The remaining wait of a team barred from scoring after its pass mode; nullopt when free.
   std::optional<double> pass_score_wait_s(TeamSide side, double time_s) const;
 
+  // The player who touched the ball last; side none before the first touch.
+  BallTouch last_touch() const { return last_touch_.value_or(BallTouch{}); }
+
   // The ball went into the goal of `goal_side`: counted, or the kick that replaces it.
   GoalVerdict judge_goal(TeamSide goal_side, double time_s, int connected_agents);
 
@@ -70,9 +73,10 @@ class ScoringRules {
   bool indirect_ = false;
   std::optional<BallTouch> kick_off_taker_;
   bool kick_off_team_may_score_ = true;
+  static constexpr double kNoPassModeS = -1000.0;  // far enough back that no wait stands
   // Pass mode, per side (left, right).
   struct PassRestriction {
-    double last_time_s = -1000.0;
+    double last_time_s = kNoPassModeS;
     std::optional<int> first_toucher;
     bool several_touched = false;
     bool ball_left_circle = false;

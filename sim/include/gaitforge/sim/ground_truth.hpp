@@ -43,6 +43,7 @@ struct ContactRecord {
   RobotId other_robot;   // when !with_ball
   nao::BodyId other_body;
   Eigen::Vector3d point_m = Eigen::Vector3d::Zero();  // mean contact position, global frame
+  int point_count = 1;                                // contact points behind that mean
 };
 std::span<const ContactRecord> last_contacts(const World& world);
 
