@@ -111,7 +111,9 @@ TEST(ga_slurm, ATaskCancelledMidRunIsResubmitted) {
   SphereRun setup;
   setup.population = 8;
   setup.generations = 2;
-  setup.sleep_ms = 400;  // 1.6 s per array task: time to cancel one while it runs
+  // 4 s per array task: under load the squeue poll and scancel can lag by more than a second, and
+  // a task cancelled after its last evaluation leaves nothing to resubmit.
+  setup.sleep_ms = 1000;
   const auto config = write_slurm_config(dir.path(), setup);
   ASSERT_TRUE(run_program(evolve_command(config, dir.path() / "local", 2), dir.path(), 60).exit.success());
 
