@@ -111,34 +111,36 @@ TEST(ga_slurm, ATaskCancelledMidRunIsResubmitted) {
   SphereRun setup;
   setup.population = 8;
   setup.generations = 2;
-  // 4 s per array task: under load the squeue poll and scancel can lag by more than a second, and
-  // a task cancelled after its last evaluation leaves nothing to resubmit.
-  setup.sleep_ms = 1000;
+  setup.sleep_ms = 750;  // 3 s per array task: time to cancel one while it runs
   const auto config = write_slurm_config(dir.path(), setup);
   ASSERT_TRUE(run_program(evolve_command(config, dir.path() / "local", 2), dir.path(), 60).exit.success());
 
   const auto run = dir.path() / "slurm";
   auto coordinator = ChildProcess::spawn({slurm_command(config, run), {}, dir.path() / "slurm.log", false, false});
   ASSERT_TRUE(coordinator.ok()) << coordinator.error().message;
+  // The first task, once its batch step has opened its log: a task cancelled while slurmctld
+  // still launches it can run to the end all the same.
+  const auto first_task_log = run / "slurm" / "submission-001-0.log";
   std::string cancelled;
   const auto deadline = Clock::now() + std::chrono::seconds(20);
   while (cancelled.empty() && Clock::now() < deadline) {
     std::istringstream lines(squeue(dir.path(), "%i %T"));
     for (std::string id, state; lines >> id >> state;) {
-      if (state == "RUNNING") {
+      if (state == "RUNNING" && id.ends_with("_0") && std::filesystem::exists(first_task_log)) {
         cancelled = id;
         break;
       }
     }
     if (cancelled.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  ASSERT_FALSE(cancelled.empty()) << "no array task ran within 20 s";
+  ASSERT_FALSE(cancelled.empty()) << "the first array task did not start within 20 s";
   ASSERT_TRUE(run_program({"scancel", cancelled}, dir.path(), 20).exit.success());
 
   const ExitStatus exit = wait_for(*coordinator, 60);
   const std::string output = read_text(dir.path() / "slurm.log");
   ASSERT_TRUE(exit.success()) << exit.describe() << "\n" << output;
-  EXPECT_NE(output.find("slurm task " + cancelled + " ended CANCELLED"), std::string::npos) << output;
+  EXPECT_NE(output.find("slurm task " + cancelled + " ended CANCELLED"), std::string::npos)
+      << output << "\n" << first_task_log.filename().string() << ":\n" << read_text(first_task_log);
   EXPECT_NE(output.find("resubmitting them"), std::string::npos) << output;
   EXPECT_TRUE(std::filesystem::exists(run / "slurm" / "submission-002.toml")) << "the lost share went out again";
   expect_same_results(dir.path() / "local", run);
