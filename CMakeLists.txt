@@ -23,6 +23,10 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-con
 if(GAITFORGE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Under ASan, Eigen switches to its own aligned allocator; Debian's libpagmo was built with
+  # plain malloc, and an Eigen vector allocated inside it and freed in our code must agree.
+  # ASan's malloc is 16-byte aligned on x86-64, which is all Eigen asks for here.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_package(Threads REQUIRED)
