@@ -348,8 +348,7 @@ void Match::apply_trainer(const protocol::TrainerCommand& command) {
             return;
           }
           Agent* agent = agent_by_ref(c.player);
-          if (agent == nullptr) return;
-          if (!agent->robot) return;
+          if (agent == nullptr || !agent->robot) return;
           if (c.move) {
             const auto& m = *c.move;
             sim::place_robot(world_, *agent->robot, {{m[0], m[1], m[2]}, m[3]});
@@ -390,7 +389,6 @@ void Match::apply_trainer(const protocol::TrainerCommand& command) {
       },
       command);
 }
-
 
 void Match::apply_orders(const RefereeOrders& orders) {
   if (orders.ball_m) sim::set_ball(world_, *orders.ball_m);
