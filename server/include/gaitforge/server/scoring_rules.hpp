@@ -22,8 +22,8 @@ class ScoringRules {
  public:
   ScoringRules(const RuleSettings& rules, const FieldSettings& field);
 
-  // First in every cycle (referee or not): the last ball toucher, and whether the kick-off team may score again
-  // (the ball touched an opponent, or a teammate outside the centre circle).
+  // First in every cycle (referee or not): the last ball toucher, and whether the kick-off team
+  // may score again (the ball touched an opponent, or a teammate outside the centre circle).
   void note_touches(const FieldView& view, double time_s);
 
   // Every cycle of a kick-off, and of a set piece after its pause, and at a drop ball: no kick is
