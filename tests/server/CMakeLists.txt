@@ -17,6 +17,8 @@ gaitforge_add_test(server_program_tests
   LIBS gaitforge_server_testing
   SANITIZE TIMEOUT 120)
 add_dependencies(server_program_tests gaitforge-server)
+# The determinism guard hashes with tests/common's FNV-1a.
+target_include_directories(server_program_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
 
 gaitforge_add_test(server_match_tests
   SOURCES match_test.cpp

@@ -12,8 +12,9 @@ gaitforge_add_test(sim_tests
   LIBS gaitforge_sim
   SANITIZE
   TIMEOUT 120)
-# The model test reads the bodies and joints back from ODE through the world's inside.
-target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../sim/src)
+# The model test reads the bodies and joints back from ODE through the world's inside; the
+# determinism guard hashes with tests/common's FNV-1a.
+target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../sim/src ${CMAKE_SOURCE_DIR}/tests/common)
 
 if(GAITFORGE_BENCHMARKS)
   add_executable(sim_bench sim_bench.cpp)

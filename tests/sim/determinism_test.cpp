@@ -1,4 +1,5 @@
-// Same seed and commands give bit-identical states (ARCHITECTURE.md "Determinism").
+// Same seed and commands give bit-identical states (ARCHITECTURE.md "Determinism"), and the
+// same states as the commit that set kScenarioHash.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +7,9 @@
 #include <thread>
 #include <vector>
 
+#include "fnv1a.hpp"
 #include "gaitforge/sim/sim.hpp"
+#include "world_state.hpp"
 
 namespace gaitforge::sim {
 namespace {
@@ -16,7 +19,18 @@ void append(std::vector<unsigned char>& out, const void* p, std::size_t n) {
   out.insert(out.end(), b, b + n);
 }
 
-// Two robots walking into each other with a sinusoidal gait, a rolling ball, vision with noise.
+// Every body's linear and angular velocity (ODE's own, not in the public API).
+void append_velocities(std::vector<unsigned char>& out, const World& world, RobotId robot) {
+  static_assert(sizeof(dReal) == sizeof(double), "Debian's ODE is built in double precision");
+  for (const auto& part : robot_ref(world.state(), robot).parts) {
+    append(out, dBodyGetLinearVel(part.body), sizeof(dReal) * 3);
+    append(out, dBodyGetAngularVel(part.body), sizeof(dReal) * 3);
+  }
+}
+
+// Two robots walking into each other with a sinusoidal gait, a rolling ball, vision with noise:
+// per step, every body's pose and velocities, the sensors, every third step a noisy vision
+// percept, and the ball's state.
 std::vector<unsigned char> run(std::uint64_t seed) {
   World world(WorldConfig{.seed = seed});
   const RobotId a = *add_robot(world, 0, {{0, 0, 0.4}, -90});
@@ -38,6 +52,7 @@ std::vector<unsigned char> run(std::uint64_t seed) {
         append(bytes, p.position_m.data(), sizeof(double) * 3);
         append(bytes, p.rotation.data(), sizeof(double) * 9);
       }
+      append_velocities(bytes, world, r);
       const auto s = read_sensors(world, r);
       append(bytes, s.angle_deg.data(), sizeof(double) * s.angle_deg.size());
       append(bytes, s.acc_m_s2.data(), sizeof(double) * 3);
@@ -52,6 +67,9 @@ std::vector<unsigned char> run(std::uint64_t seed) {
     }
     const auto bs = ball(world);
     append(bytes, bs.position_m.data(), sizeof(double) * 3);
+    append(bytes, bs.rotation.data(), sizeof(double) * 9);
+    append(bytes, bs.velocity_m_s.data(), sizeof(double) * 3);
+    append(bytes, bs.angular_velocity_rad_s.data(), sizeof(double) * 3);
   }
   return bytes;
 }
@@ -62,6 +80,21 @@ TEST(SimDeterminism, TwoRunsGiveIdenticalBytes) {
   ASSERT_EQ(first.size(), second.size());
   EXPECT_EQ(std::memcmp(first.data(), second.data(), first.size()), 0);
   EXPECT_NE(run(43), first);  // the seed reaches the calibration offsets and the noise
+}
+
+// The fixed-value guard: the scenario's 150 steps hash to what they hashed when kScenarioHash was
+// set. A commit that changes a trajectory on purpose sets the printed value here and says why in
+// its message (tests/README.md). Floating point is reproducible for one machine type, compiler
+// and ODE build: the value holds for x86-64 (SSE2, no FMA contraction), Debian 12's GCC and its
+// double-precision libode8 0.16.2, at any optimisation level (the ASan build is -O0).
+constexpr std::uint64_t kScenarioHash = 0xf0579c8aa7ea91beull;
+
+TEST(SimDeterminism, TheScenarioHashesToTheFixedValue) {
+  ASSERT_EQ(gaitforge::testing::fnv1a("a"), 0xaf63dc4c8601ec8cull);  // FNV-1a 64's published vector
+  const auto bytes = run(42);
+  const std::uint64_t hash = gaitforge::testing::fnv1a(bytes.data(), bytes.size());
+  EXPECT_EQ(hash, kScenarioHash) << "the trajectory changed: its hash is now "
+                                 << gaitforge::testing::hash_literal(hash);
 }
 
 TEST(SimDeterminism, WorldsOnTwoThreadsAtOnceGiveTheSameBytes) {
