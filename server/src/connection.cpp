@@ -1,22 +1,26 @@
 #include "connection.hpp"
 
 #include <boost/asio/error.hpp>
-#include <boost/asio/write.hpp>
 #include <spdlog/spdlog.h>
 
 namespace gaitforge::server {
 namespace {
 
 // Stop reading from a client whose unprocessed frames pass this (TCP then holds it back).
-constexpr std::size_t kMaxQueuedBytes = 4u << 20;
+constexpr std::size_t kMaxUnprocessedBytes = 4u << 20;
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 }  // namespace
 
 Connection::Connection(boost::asio::ip::tcp::socket socket, std::string label, const NetworkSettings& limits,
-                       int send_buffer_bytes)
-    : socket_(std::move(socket)), label_(std::move(label)), limits_(limits), decoder_(limits.max_frame_bytes) {
+                       SlowReader policy, int send_buffer_bytes, std::size_t queue_cap_bytes)
+    : socket_(std::move(socket)),
+      label_(std::move(label)),
+      limits_(limits),
+      policy_(policy),
+      queue_cap_bytes_(queue_cap_bytes),
+      decoder_(limits.max_frame_bytes) {
   boost::system::error_code ignored;
   socket_.non_blocking(true, ignored);
   socket_.set_option(boost::asio::ip::tcp::no_delay(true), ignored);
@@ -25,20 +29,29 @@ Connection::Connection(boost::asio::ip::tcp::socket socket, std::string label, c
 
 void Connection::start() { arm_read(); }
 
+void Connection::when_ready(boost::asio::ip::tcp::socket::wait_type what, bool Connection::*armed,
+                            void (Connection::*then)()) {
+  if (!open_ || this->*armed) return;
+  this->*armed = true;
+  socket_.async_wait(what, [self = shared_from_this(), armed, then](const boost::system::error_code& error) {
+    (*self).*armed = false;
+    if (error || !self->open_) return;
+    ((*self).*then)();
+  });
+}
+
 void Connection::arm_read() {
-  if (!open_ || read_armed_ || queued_bytes_ > kMaxQueuedBytes) return;
-  read_armed_ = true;
-  socket_.async_wait(boost::asio::ip::tcp::socket::wait_read,
-                     [self = shared_from_this()](const boost::system::error_code& error) {
-                       self->read_armed_ = false;
-                       if (error || !self->open_) return;
-                       self->read_available();
-                       self->arm_read();
-                     });
+  if (unprocessed_bytes_ > kMaxUnprocessedBytes) return;
+  when_ready(boost::asio::ip::tcp::socket::wait_read, &Connection::read_armed_, &Connection::read_and_rearm);
+}
+
+void Connection::read_and_rearm() {
+  read_available();
+  arm_read();
 }
 
 void Connection::read_available() {
-  while (open_ && queued_bytes_ <= kMaxQueuedBytes) {
+  while (open_ && unprocessed_bytes_ <= kMaxUnprocessedBytes) {
     boost::system::error_code error;
     const std::size_t n = socket_.read_some(boost::asio::buffer(buffer_), error);
     if (error == boost::asio::error::would_block || error == boost::asio::error::try_again) return;
@@ -55,7 +68,7 @@ void Connection::read_available() {
     decoder_.feed(std::string_view(buffer_.data(), n));
     while (auto frame = decoder_.next()) {
       frames_.emplace_back(*frame);
-      queued_bytes_ += frame->size();
+      unprocessed_bytes_ += frame->size();
     }
     if (decoder_.failed()) {
       close(fmt::format("{} (limit {} bytes) at stream byte {}", decoder_.error().reason,
@@ -73,7 +86,7 @@ void Connection::read_available() {
 std::string Connection::take_frame() {
   std::string frame = std::move(frames_.front());
   frames_.pop_front();
-  queued_bytes_ -= frame.size();
+  unprocessed_bytes_ -= frame.size();
   arm_read();
   return frame;
 }
@@ -83,43 +96,57 @@ bool Connection::send(std::string_view payload) {
   std::string framed;
   framed.reserve(payload.size() + 4);
   protocol::append_frame(payload, framed);
-  if (writing_) {
-    const bool replaced = !pending_.empty();
-    if (replaced) ++skipped_frames_;
-    pending_ = std::move(framed);
-    return !replaced;
+  bool skipped = false;
+  if (policy_ == SlowReader::newest_wins && outgoing_.size() >= 2) {
+    queued_send_bytes_ -= outgoing_.back().size();
+    outgoing_.pop_back();
+    skipped = true;
+  } else if (policy_ == SlowReader::skip_when_full && !outgoing_.empty() &&
+             queued_send_bytes_ + framed.size() > queue_cap_bytes_) {
+    ++skipped_frames_;
+    return false;
   }
-  start_write(std::move(framed));
-  return true;
+  if (skipped) ++skipped_frames_;
+  if (outgoing_.empty()) last_send_progress_ = Clock::now();
+  queued_send_bytes_ += framed.size();
+  outgoing_.push_back(std::move(framed));
+  if (!write_armed_) flush();
+  return !skipped;
 }
 
-void Connection::start_write(std::string framed) {
-  in_flight_ = std::move(framed);
-  writing_ = true;
-  write_started_ = Clock::now();
-  boost::asio::async_write(socket_, boost::asio::buffer(in_flight_),
-                           [self = shared_from_this()](const boost::system::error_code& error, std::size_t) {
-                             self->writing_ = false;
-                             if (!self->open_) return;
-                             if (error) {
-                               self->close("send failed: " + error.message());
-                               return;
-                             }
-                             if (!self->pending_.empty()) {
-                               std::string next = std::move(self->pending_);
-                               self->pending_.clear();
-                               self->start_write(std::move(next));
-                             }
-                           });
+void Connection::flush() {
+  while (open_ && !outgoing_.empty()) {
+    const std::string& front = outgoing_.front();
+    boost::system::error_code error;
+    const std::size_t n =
+        socket_.write_some(boost::asio::buffer(front.data() + front_written_, front.size() - front_written_), error);
+    if (error == boost::asio::error::would_block || error == boost::asio::error::try_again) {
+      when_ready(boost::asio::ip::tcp::socket::wait_write, &Connection::write_armed_, &Connection::flush);
+      return;
+    }
+    if (error) {
+      close("send failed: " + error.message());
+      return;
+    }
+    front_written_ += n;
+    queued_send_bytes_ -= n;
+    last_send_progress_ = Clock::now();
+    if (front_written_ == front.size()) {
+      outgoing_.pop_front();
+      front_written_ = 0;
+    }
+  }
 }
+
 
 void Connection::check_timeouts(Clock::time_point now) {
   if (!open_) return;
   if (partial_since_ && seconds(now - *partial_since_) > limits_.partial_frame_timeout_s) {
     close(fmt::format("sent {} bytes of a frame and then nothing for {} s", decoder_.buffered_bytes(),
                       limits_.partial_frame_timeout_s));
-  } else if (writing_ && seconds(now - write_started_) > limits_.send_stall_timeout_s) {
-    close(fmt::format("stopped reading: a frame waited {} s to be sent, {} frames skipped",
+  } else if (policy_ == SlowReader::newest_wins && !outgoing_.empty() &&
+             seconds(now - last_send_progress_) > limits_.send_stall_timeout_s) {
+    close(fmt::format("stopped reading: its send queue did not move for {} s, {} frames skipped",
                       limits_.send_stall_timeout_s, skipped_frames_));
   }
 }
@@ -136,8 +163,10 @@ void Connection::close(std::string_view reason, bool orderly) {
   socket_.shutdown(boost::asio::ip::tcp::socket::shutdown_both, ignored);
   socket_.close(ignored);
   frames_.clear();
-  queued_bytes_ = 0;
-  pending_.clear();
+  unprocessed_bytes_ = 0;
+  outgoing_.clear();
+  front_written_ = 0;
+  queued_send_bytes_ = 0;
 }
 
 }  // namespace gaitforge::server

@@ -1,6 +1,6 @@
 // One TCP client of either port: length-prefixed frames in (reassembled, size-limited), frames
-// out (newest wins when the client reads slowly), and the limits that get a broken or hostile
-// client dropped with one log line. Lives on the server's one io_context thread.
+// out under the port's slow-reader policy, and the limits that get a broken or hostile client
+// dropped with one log line. Lives on the server's one io_context thread.
 #pragma once
 
 #include <array>
@@ -20,12 +20,22 @@ namespace gaitforge::server {
 
 using Clock = std::chrono::steady_clock;
 
+// What a client that reads slower than frames come gets.
+enum class SlowReader {
+  // Agents: one frame being written and one waiting, the newest replacing the waiting one; a
+  // queue that does not move for send_stall_timeout_s drops the client.
+  newest_wins,
+  // Monitors: frames queue in order up to a fixed cap; a frame that does not fit is skipped and
+  // the client is never dropped for not reading (trainer clients of other teams never read).
+  skip_when_full,
+};
+
 class Connection : public std::enable_shared_from_this<Connection> {
  public:
-  // `send_buffer_bytes` fixes the kernel's send buffer: it bounds the memory a client that stops
-  // reading can hold, and lets the stall limit see such a client soon.
+  // `send_buffer_bytes` fixes the kernel's send buffer: with the queue cap it bounds the memory
+  // a client that stops reading can hold. `queue_cap_bytes` is the skip_when_full cap.
   Connection(boost::asio::ip::tcp::socket socket, std::string label, const NetworkSettings& limits,
-             int send_buffer_bytes);
+             SlowReader policy, int send_buffer_bytes, std::size_t queue_cap_bytes = 0);
 
   // Starts watching the socket for input.
   void start();
@@ -37,12 +47,12 @@ class Connection : public std::enable_shared_from_this<Connection> {
   bool has_frame() const { return !frames_.empty(); }
   std::string take_frame();
 
-  // Queues `payload` as one frame. If the client has not taken the previous frame yet, that one
-  // is replaced (newest wins) and false is returned.
+  // Queues `payload` as one frame. False when a frame was skipped: under newest_wins the one
+  // it replaced, under skip_when_full this one (an empty queue always takes a frame).
   bool send(std::string_view payload);
 
-  // A frame is waiting behind the one being written.
-  bool has_pending_frame() const { return !pending_.empty(); }
+  // Bytes handed to send() that the kernel has not taken yet.
+  std::size_t queued_send_bytes() const { return queued_send_bytes_; }
 
   // Drops the client: one log line (a warning unless `orderly`), socket closed.
   void close(std::string_view reason, bool orderly = false);
@@ -50,25 +60,31 @@ class Connection : public std::enable_shared_from_this<Connection> {
   const std::string& label() const { return label_; }
   std::uint64_t skipped_frames() const { return skipped_frames_; }
 
-  // Half a frame that never completes, or a client that stopped reading: dropped.
+  // Half a frame that never completes, or an agent that stopped reading: dropped.
   void check_timeouts(Clock::time_point now);
 
  private:
+  // Runs `then` once the socket is ready for `what`, unless that wait is already on (`armed`).
+  void when_ready(boost::asio::ip::tcp::socket::wait_type what, bool Connection::*armed, void (Connection::*then)());
   void arm_read();
-  void start_write(std::string framed);
+  void read_and_rearm();
+  void flush();
 
   boost::asio::ip::tcp::socket socket_;
   std::string label_;
   NetworkSettings limits_;
+  SlowReader policy_;
+  std::size_t queue_cap_bytes_;
   protocol::FrameDecoder decoder_;
   std::deque<std::string> frames_;
-  std::size_t queued_bytes_ = 0;
+  std::size_t unprocessed_bytes_ = 0;
   bool read_armed_ = false;
   std::optional<Clock::time_point> partial_since_;
-  std::string in_flight_;
-  std::string pending_;
-  bool writing_ = false;
-  Clock::time_point write_started_{};
+  std::deque<std::string> outgoing_;  // framed; the front is being written
+  std::size_t front_written_ = 0;     // bytes of the front already taken by the kernel
+  std::size_t queued_send_bytes_ = 0;
+  bool write_armed_ = false;
+  Clock::time_point last_send_progress_{};
   std::uint64_t skipped_frames_ = 0;
   bool open_ = true;
   std::array<char, 64 * 1024> buffer_{};

@@ -53,8 +53,8 @@ struct Server::Impl {
   };
   struct MonitorClient {
     std::shared_ptr<Connection> connection;
-    bool needs_full = false;    // it missed a frame: resynchronise with a full one
-    bool pending_full = false;  // the frame waiting in its send queue is a full one
+    // It missed a frame: no delta fits its tree any more; a full frame once its queue is empty.
+    bool needs_full = false;
   };
 
   explicit Impl(const Settings& s) : settings(s), match(s) {}
@@ -73,6 +73,7 @@ struct Server::Impl {
   void send_percepts();
   void send_monitor_frames();
   void broadcast_full_frame();
+  void send_monitor_frame(MonitorClient& monitor, const std::string& frame);
   void cycle();
   int run(bool handle_signals);
 
@@ -102,7 +103,8 @@ void Server::Impl::accept_agents() {
       const AgentId id = match.connect_agent();
       std::string label = peer_label("agent", id, socket);
       auto connection =
-          std::make_shared<Connection>(std::move(socket), std::move(label), settings.network, kAgentSendBufferBytes);
+          std::make_shared<Connection>(std::move(socket), std::move(label), settings.network,
+                                       SlowReader::newest_wins, kAgentSendBufferBytes);
       spdlog::info("{}: connected", connection->label());
       connection->start();
       agents.emplace(id, AgentClient{connection, id});
@@ -123,7 +125,9 @@ void Server::Impl::accept_monitors() {
     } else {
       std::string label = peer_label("monitor", ++monitor_count, socket);
       auto connection =
-          std::make_shared<Connection>(std::move(socket), std::move(label), settings.network, kMonitorSendBufferBytes);
+          std::make_shared<Connection>(std::move(socket), std::move(label), settings.network,
+                                       SlowReader::skip_when_full, kMonitorSendBufferBytes,
+                                       kMonitorSendQueueCapBytes);
       spdlog::info("{}: connected", connection->label());
       connection->start();
       new_monitors.push_back(connection);
@@ -149,13 +153,16 @@ void Server::Impl::drain_monitors(bool read_now) {
   }
 }
 
+void Server::Impl::send_monitor_frame(MonitorClient& monitor, const std::string& frame) {
+  monitor.needs_full = !monitor.connection->send(frame);
+  if (monitor.needs_full) ++stats.monitor_frames_skipped;
+  const auto queued = static_cast<std::int64_t>(monitor.connection->queued_send_bytes());
+  if (queued > stats.peak_monitor_queue_bytes.load()) stats.peak_monitor_queue_bytes = queued;
+}
+
 void Server::Impl::broadcast_full_frame() {
   const std::string frame = match.full_monitor_frame();
-  for (auto& monitor : monitors) {
-    monitor.connection->send(frame);
-    monitor.needs_full = false;
-    monitor.pending_full = monitor.connection->has_pending_frame();
-  }
+  for (auto& monitor : monitors) send_monitor_frame(monitor, frame);
 }
 
 void Server::Impl::remove_closed() {
@@ -251,21 +258,22 @@ void Server::Impl::send_percepts() {
 
 void Server::Impl::send_monitor_frames() {
   if (monitors.empty()) return;
-  const bool full = match.needs_full_frame() ||
-                    std::any_of(monitors.begin(), monitors.end(), [](const MonitorClient& m) { return m.needs_full; });
+  // A monitor that skipped frames asks for a full one once it has taken all it was sent: one
+  // that never reads costs the others nothing.
+  const bool full = match.needs_full_frame() || std::any_of(monitors.begin(), monitors.end(), [](const MonitorClient& m) {
+                      return m.needs_full && m.connection->queued_send_bytes() == 0;
+                    });
   if (full) {
     broadcast_full_frame();
     return;
   }
   const std::string frame = match.delta_monitor_frame();
   for (auto& monitor : monitors) {
-    // A delta never replaces a full frame still waiting to go: it would not fit the tree.
-    if (monitor.pending_full && monitor.connection->has_pending_frame()) {
-      monitor.needs_full = true;
+    if (monitor.needs_full) {
+      ++stats.monitor_frames_skipped;  // a delta would not fit its tree
       continue;
     }
-    monitor.pending_full = false;
-    if (!monitor.connection->send(frame)) monitor.needs_full = true;
+    send_monitor_frame(monitor, frame);
   }
 }
 

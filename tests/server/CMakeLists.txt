@@ -8,7 +8,7 @@ add_library(gaitforge_server_testing STATIC tcp_client.cpp)
 target_link_libraries(gaitforge_server_testing PUBLIC gaitforge_server)
 
 gaitforge_add_test(server_tcp_tests
-  SOURCES agent_port_test.cpp monitor_port_test.cpp fault_test.cpp
+  SOURCES agent_port_test.cpp monitor_port_test.cpp fault_test.cpp trainer_client_test.cpp
   LIBS gaitforge_server_testing
   SANITIZE TIMEOUT 120)
 

@@ -120,7 +120,7 @@ TEST(ServerFaults, AThousandConnectsAndDisconnectsLeaveNothingBehind) {
 #endif
 }
 
-TEST(ServerFaults, AClientThatNeverReadsIsDroppedAndSlowsNobody) {
+TEST(ServerFaults, AnAgentThatNeverReadsIsDroppedAMonitorIsKeptAndNeitherSlowsAnybody) {
   Settings settings = fault_settings();
   settings.timing.sync = false;  // fast mode: cycles as fast as the CPU allows
   RunningServer server(settings);
@@ -131,17 +131,18 @@ TEST(ServerFaults, AClientThatNeverReadsIsDroppedAndSlowsNobody) {
   agent_never_reads.send_frame("(scene rsg/agent/nao/nao.rsg)");
   TcpClient reader(server.agent_port());
   reader.send_frame("(scene rsg/agent/nao/nao.rsg)");
-  // Both stalled readers go once their send queue has not moved for the limit; the reader keeps
-  // getting every percept meanwhile.
+  // The stalled agent goes once its send queue has not moved for the limit; the monitor stays
+  // (trainer clients never read); the reader keeps getting every percept meanwhile.
   int received = 0;
   const auto deadline = std::chrono::steady_clock::now() + 40s;  // seconds normally; ASan is slower
-  while (server.stats().dropped_clients.load() < 2 && std::chrono::steady_clock::now() < deadline) {
+  while (server.stats().dropped_clients.load() < 1 && std::chrono::steady_clock::now() < deadline) {
     if (reader.receive(1000ms)) ++received;
   }
-  EXPECT_EQ(server.stats().dropped_clients.load(), 2);
+  EXPECT_EQ(server.stats().dropped_clients.load(), 1);
   EXPECT_GT(received, 400);
   EXPECT_EQ(server.stats().agent_connections.load(), 1);
-  EXPECT_EQ(server.stats().monitor_connections.load(), 0);
+  EXPECT_EQ(server.stats().monitor_connections.load(), 1);
+  EXPECT_GT(server.stats().monitor_frames_skipped.load(), 0);
   EXPECT_TRUE(reader.receive(3000ms).has_value());
 }
 

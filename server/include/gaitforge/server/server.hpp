@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -13,12 +14,21 @@
 
 namespace gaitforge::server {
 
+// The most a monitor-port client's send queue holds beyond the kernel's buffer: frames that do
+// not fit are skipped (a full frame follows once it has read the rest); an empty queue takes any
+// frame. So a trainer client that never reads costs at most this plus its kernel buffer.
+inline constexpr std::size_t kMonitorSendQueueCapBytes = 512 * 1024;
+
 // Counters for tests and benchmarks; safe to read from any thread.
 struct ServerStats {
   std::atomic<std::int64_t> cycles{0};
   std::atomic<int> agent_connections{0};
   std::atomic<int> monitor_connections{0};
   std::atomic<std::int64_t> dropped_clients{0};
+  // Monitor frames not sent to some monitor because its queue was full or it awaits a full one.
+  std::atomic<std::int64_t> monitor_frames_skipped{0};
+  // The most bytes any monitor's send queue has held (see kMonitorSendQueueCapBytes).
+  std::atomic<std::int64_t> peak_monitor_queue_bytes{0};
 };
 
 class Server {

@@ -15,7 +15,7 @@ struct NetworkSettings {
   // Limits against broken or hostile clients (rcssserver3d has none).
   std::uint32_t max_frame_bytes = 256 * 1024;
   double partial_frame_timeout_s = 10.0;  // half a frame, then silence
-  double send_stall_timeout_s = 10.0;     // a client that stopped reading
+  double send_stall_timeout_s = 10.0;     // an agent that stopped reading (monitors are kept)
 };
 
 struct TimingSettings {
