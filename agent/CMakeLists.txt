@@ -11,6 +11,7 @@ add_library(gaitforge_agent
   src/ground_truth_tracker.cpp
   src/trial.cpp
   src/agent_link.cpp
+  src/stop_signal.cpp
 )
 target_include_directories(gaitforge_agent PUBLIC include)
 target_link_libraries(gaitforge_agent

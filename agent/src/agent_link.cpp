@@ -24,10 +24,15 @@ std::chrono::milliseconds to_ms(double seconds) {
   return std::chrono::milliseconds(static_cast<long long>(seconds * 1000.0));
 }
 
-// One framed connection, always reading.
+Error stopped_by(int signal, std::string_view while_doing) {
+  return Error{fmt::format("stopped by signal {} while {}", signal, while_doing)};
+}
+
+// One framed connection, always reading. Every wait ends early when `stop` has a signal.
 class FramedSocket {
  public:
-  FramedSocket(asio::io_context& io, std::string name) : socket_(io), name_(std::move(name)) {}
+  FramedSocket(asio::io_context& io, std::string name, const StopSignal* stop)
+      : socket_(io), name_(std::move(name)), stop_(stop) {}
 
   Result<bool> connect(asio::io_context& io, const std::string& host, int port, double timeout_s) {
     boost::system::error_code error;
@@ -39,15 +44,8 @@ class FramedSocket {
       error = e;
       finished = true;
     });
-    const Clock::time_point deadline = Clock::now() + to_ms(timeout_s);
-    while (!finished && Clock::now() < deadline) {
-      if (io.stopped()) io.restart();
-      io.run_one_for(deadline - Clock::now());
-    }
-    if (!finished) {
-      socket_.close();
-      io.restart();
-      io.run_for(std::chrono::milliseconds(100));  // let the cancelled handler run
+    if (!await(io, finished, timeout_s)) {
+      if (stop_signal() != 0) return stopped_by(stop_signal(), "connecting to the " + name_);
       return Error{fmt::format("cannot connect to the {} at {}:{}: no answer in {} s", name_, host, port, timeout_s)};
     }
     if (error) return Error{fmt::format("cannot connect to the {} at {}:{}: {}", name_, host, port, error.message())};
@@ -56,12 +54,21 @@ class FramedSocket {
     return true;
   }
 
-  Result<bool> send(std::string_view payload) {
+  // Waits until the frame is sent: at most `timeout_s`, and not past a signal.
+  Result<bool> send(asio::io_context& io, std::string_view payload, double timeout_s) {
     if (payload.empty()) return true;
     out_.clear();
     protocol::append_frame(payload, out_);
     boost::system::error_code error;
-    asio::write(socket_, asio::buffer(out_), error);
+    bool finished = false;
+    asio::async_write(socket_, asio::buffer(out_), [&](const boost::system::error_code& e, std::size_t) {
+      error = e;
+      finished = true;
+    });
+    if (!await(io, finished, timeout_s)) {
+      if (stop_signal() != 0) return stopped_by(stop_signal(), "sending to the " + name_);
+      return Error{fmt::format("sending to the {} did not finish in {} s: the server does not read", name_, timeout_s)};
+    }
     if (error) return Error{fmt::format("sending to the {} failed: {}", name_, error.message())};
     return true;
   }
@@ -70,6 +77,7 @@ class FramedSocket {
   bool closed() const { return closed_; }
   const std::string& close_reason() const { return close_reason_; }
   const std::string& name() const { return name_; }
+  int stop_signal() const { return stop_ != nullptr ? stop_->received() : 0; }
   void close() {
     boost::system::error_code ignored;
     socket_.shutdown(tcp::socket::shutdown_both, ignored);
@@ -77,6 +85,21 @@ class FramedSocket {
   }
 
  private:
+  // Runs `io` until the operation sets `finished`, `timeout_s` passes or a signal comes; in the
+  // last two cases closes the socket, runs the cancelled handler and returns false.
+  bool await(asio::io_context& io, const bool& finished, double timeout_s) {
+    const Clock::time_point deadline = Clock::now() + to_ms(timeout_s);
+    while (!finished && Clock::now() < deadline && stop_signal() == 0) {
+      if (io.stopped()) io.restart();
+      io.run_one_for(deadline - Clock::now());
+    }
+    if (finished) return true;
+    close();
+    if (io.stopped()) io.restart();
+    while (!finished) io.run_one();
+    return false;
+  }
+
   void start_reading() {
     socket_.async_read_some(asio::buffer(buffer_), [this](const boost::system::error_code& error, std::size_t n) {
       if (n > 0) decoder_.feed(std::string_view(buffer_.data(), n));
@@ -94,6 +117,7 @@ class FramedSocket {
   protocol::FrameDecoder decoder_;
   std::array<char, 1 << 16> buffer_{};
   std::string out_;
+  const StopSignal* stop_;
   bool closed_ = false;
   std::string close_reason_;
 };
@@ -105,8 +129,23 @@ Result<bool> frame_error(FramedSocket& socket) {
 
 class Session {
  public:
-  Session(Trial& trial, const ServerAddress& address, const LinkTimeouts& timeouts)
-      : trial_(trial), address_(address), timeouts_(timeouts), agent_(io_, "agent port"), monitor_(io_, "monitor port") {}
+  Session(Trial& trial, const ServerAddress& address, const LinkTimeouts& timeouts, asio::io_context& io,
+          const StopSignal* stop)
+      : trial_(trial),
+        address_(address),
+        timeouts_(timeouts),
+        io_(io),
+        stop_(stop),
+        agent_(io_, "agent port", stop),
+        monitor_(io_, "monitor port", stop) {}
+
+  // The sockets' handlers may not outlive them: `io_` does.
+  ~Session() {
+    agent_.close();
+    monitor_.close();
+    io_.restart();
+    io_.poll();
+  }
 
   Result<bool> run() {
     Result<bool> connected = agent_.connect(io_, address_.host, address_.agent_port, timeouts_.connect_s);
@@ -116,18 +155,19 @@ class Session {
       if (!connected.ok()) return connected;
       has_monitor_ = true;
     }
-    Result<bool> sent = agent_.send(trial_.opening_frame());
+    Result<bool> sent = agent_.send(io_, trial_.opening_frame(), timeouts_.percept_s);
     if (!sent.ok()) return sent;
-    Result<bool> result = loop();
-    agent_.close();
-    if (has_monitor_) monitor_.close();
-    return result;
+    return loop();
   }
 
  private:
   Result<bool> loop() {
     Clock::time_point deadline = Clock::now() + to_ms(timeouts_.percept_s);
     while (!trial_.done()) {
+      if (stop_ != nullptr && stop_->received() != 0) {
+        return stopped_by(stop_->received(), fmt::format("in phase {} after {} percepts", to_string(trial_.phase()),
+                                                          trial_.percepts()));
+      }
       Result<bool> monitored = drain_monitor();
       if (!monitored.ok()) return monitored;
       if (std::optional<std::string_view> frame = agent_.decoder().next()) {
@@ -138,10 +178,10 @@ class Session {
           spdlog::debug("percept {}: phase {}", trial_.percepts(), to_string(logged_phase_));
         }
         for (const std::string& trainer : output->trainer_frames) {
-          Result<bool> sent = monitor_.send(trainer);
+          Result<bool> sent = monitor_.send(io_, trainer, timeouts_.percept_s);
           if (!sent.ok()) return sent;
         }
-        Result<bool> sent = agent_.send(output->agent_frame);
+        Result<bool> sent = agent_.send(io_, output->agent_frame, timeouts_.percept_s);
         if (!sent.ok()) return sent;
         deadline = Clock::now() + to_ms(timeouts_.percept_s);
         continue;
@@ -180,7 +220,7 @@ class Session {
       // A delta that does not fit the scene copy: a full state puts it right again.
       std::string request;
       protocol::write_trainer_command(protocol::RequestFullState{}, request);
-      Result<bool> sent = monitor_.send(request);
+      Result<bool> sent = monitor_.send(io_, request, timeouts_.percept_s);
       if (!sent.ok()) return sent;
     }
     if (monitor_.decoder().failed()) return frame_error(monitor_);
@@ -190,7 +230,8 @@ class Session {
   Trial& trial_;
   const ServerAddress& address_;
   const LinkTimeouts& timeouts_;
-  asio::io_context io_;
+  asio::io_context& io_;
+  const StopSignal* stop_;
   FramedSocket agent_;
   FramedSocket monitor_;
   bool has_monitor_ = false;
@@ -200,8 +241,13 @@ class Session {
 
 }  // namespace
 
-Result<bool> run_trial(Trial& trial, const ServerAddress& address, const LinkTimeouts& timeouts) {
-  Session session(trial, address, timeouts);
+Result<bool> run_trial(Trial& trial, const ServerAddress& address, const LinkTimeouts& timeouts, StopSignal* stop) {
+  if (stop != nullptr) {
+    Session session(trial, address, timeouts, stop->io(), stop);
+    return session.run();
+  }
+  asio::io_context io;
+  Session session(trial, address, timeouts, io, nullptr);
   return session.run();
 }
 

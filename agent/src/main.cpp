@@ -14,6 +14,7 @@
 #include "gaitforge/agent/agent_link.hpp"
 #include "gaitforge/agent/fitness.hpp"
 #include "gaitforge/agent/gait_file.hpp"
+#include "gaitforge/agent/stop_signal.hpp"
 #include "gaitforge/agent/trace_writer.hpp"
 #include "gaitforge/agent/trial.hpp"
 
@@ -26,9 +27,16 @@ int fail(const std::string& message) {
   return 1;
 }
 
+// The shell's convention for a process ended by a signal, kept for a clean stop.
+int stopped(int signal) {
+  spdlog::warn("signal {}: stopped, no fitness file written", signal);
+  return 128 + signal;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  StopSignal stop;  // first: a signal from here on ends the run cleanly
   CLI::App app{"gaitforge-agent: a NAO agent that walks partial Fourier series gaits on an rcssserver3d-compatible server"};
   ServerAddress address;
   AgentConfig config;
@@ -93,11 +101,12 @@ int main(int argc, char** argv) {
     trial.set_trace(&*trace);
   }
 
-  Result<bool> ran = run_trial(trial, address);
+  Result<bool> ran = run_trial(trial, address, {}, &stop);
   if (trace) {
     Result<bool> closed = trace->close();
     if (!closed.ok()) return fail(closed.error().message);
   }
+  if (stop.check() != 0) return stopped(stop.received());
   if (!ran.ok()) return fail(ran.error().message);
 
   const TrialOutcome outcome = trial.outcome();

@@ -13,7 +13,7 @@ gaitforge_add_test(agent_tests
   TIMEOUT 60)
 
 gaitforge_add_test(agent_end_to_end_tests
-  SOURCES end_to_end_test.cpp
+  SOURCES end_to_end_test.cpp child_process.cpp stop_signal_test.cpp
   LIBS tomlplusplus::tomlplusplus fmt::fmt
   TIMEOUT 120)
 

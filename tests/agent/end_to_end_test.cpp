@@ -1,6 +1,5 @@
 // The agent against the real gaitforge-server in sync mode (skipped until both programs are
 // built into GAITFORGE_BIN_DIR).
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -8,76 +7,21 @@
 #include <string>
 #include <vector>
 
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <toml++/toml.h>
 
+#include "child_process.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
+using gaitforge::testing::Child;
 
 const fs::path kBin = GAITFORGE_BIN_DIR;
 const fs::path kGaits = fs::path(GAITFORGE_SOURCE_DIR) / "configs" / "gaits";
-
-// A child process with its stdout on a pipe (when asked) and stderr in a file.
-struct Child {
-  pid_t pid = -1;
-  int stdout_fd = -1;
-
-  static Child spawn(const std::vector<std::string>& argv, bool capture_stdout, const fs::path& stderr_path) {
-    int pipe_fds[2] = {-1, -1};
-    if (capture_stdout && ::pipe(pipe_fds) != 0) return {};
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      if (capture_stdout) {
-        ::dup2(pipe_fds[1], STDOUT_FILENO);
-        ::close(pipe_fds[0]);
-        ::close(pipe_fds[1]);
-      }
-      const int err = ::open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (err >= 0) ::dup2(err, STDERR_FILENO);
-      std::vector<char*> args;
-      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-      args.push_back(nullptr);
-      ::execv(args[0], args.data());
-      ::_exit(127);
-    }
-    Child child;
-    child.pid = pid;
-    if (capture_stdout) {
-      ::close(pipe_fds[1]);
-      child.stdout_fd = pipe_fds[0];
-    }
-    return child;
-  }
-
-  std::string read_line() const {
-    std::string line;
-    char c = 0;
-    while (::read(stdout_fd, &c, 1) == 1 && c != '\n') line.push_back(c);
-    return line;
-  }
-
-  int wait() {
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    pid = -1;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  }
-
-  void stop() {
-    if (pid > 0) {
-      ::kill(pid, SIGTERM);
-      wait();
-    }
-    if (stdout_fd >= 0) ::close(stdout_fd);
-    stdout_fd = -1;
-  }
-};
 
 std::string slurp(const fs::path& path) {
   std::ifstream in(path);

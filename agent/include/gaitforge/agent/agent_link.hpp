@@ -8,6 +8,7 @@
 #include <string>
 
 #include "gaitforge/agent/result.hpp"
+#include "gaitforge/agent/stop_signal.hpp"
 #include "gaitforge/agent/trial.hpp"
 
 namespace gaitforge::agent {
@@ -20,12 +21,15 @@ struct ServerAddress {
 
 struct LinkTimeouts {
   double connect_s = 5.0;
-  double percept_s = 15.0;  // longer than our server's 10 s wait for a silent sync agent
+  double percept_s = 15.0;  // longer than our server's 10 s wait for a silent sync agent; also the
+                            // most one send may wait for a server that does not read
 };
 
 // Connects, runs `trial` until it is done, and closes both connections. Errors name the cause:
 // cannot connect, the server closed a connection, no percept within the timeout, a bad frame,
-// or the trial's own errors (refused init ...).
-Result<bool> run_trial(Trial& trial, const ServerAddress& address, const LinkTimeouts& timeouts = {});
+// a signal caught by `stop` (then at once, whatever the link waited for), or the trial's own
+// errors (refused init ...).
+Result<bool> run_trial(Trial& trial, const ServerAddress& address, const LinkTimeouts& timeouts = {},
+                       StopSignal* stop = nullptr);
 
 }  // namespace gaitforge::agent
