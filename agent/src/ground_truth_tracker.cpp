@@ -1,7 +1,5 @@
 #include "gaitforge/agent/ground_truth_tracker.hpp"
 
-#include <vector>
-
 #include <fmt/format.h>
 
 #include "gaitforge/nao/bodies.hpp"
@@ -22,56 +20,69 @@ Eigen::Matrix3d rotation_of(const protocol::Matrix4& m) {
 }  // namespace
 
 Result<bool> GroundTruthTracker::apply(std::string_view frame) {
-  protocol::Result<protocol::MonitorFrame> parsed = protocol::parse_monitor_frame(frame, {protocol::NumberMode::lenient, {}});
+  const protocol::Status parsed = protocol::parse_monitor_frame(frame, frame_, {protocol::NumberMode::lenient, {}});
   if (!parsed.ok()) {
     return Error{fmt::format("monitor frame {}: {} at byte {}", frames_ + 1, parsed.error().reason, parsed.error().offset)};
   }
-  const protocol::Status status = scene_.apply(*parsed);
+  const protocol::Status status = scene_.apply(frame_);
   ++frames_;
   if (!status.ok()) {
     return Error{fmt::format("monitor frame {}: {} at node {}", frames_, status.error().reason, status.error().offset)};
   }
+  if (frame_.kind == protocol::MonitorFrameKind::full) places_.reset();
   return true;
 }
 
-GroundTruth GroundTruthTracker::read(protocol::FieldSide side, int unum) const {
-  GroundTruth truth;
-  truth.game_time_s = scene_.state().time_s.value_or(0.0);
-  const auto& nodes = scene_.nodes();
-  if (const std::optional<std::uint32_t> ball = protocol::find_ball(scene_)) {
-    truth.ball_m = position_of(nodes[*ball].world);
-  }
+const GroundTruthTracker::Places& GroundTruthTracker::places(protocol::FieldSide side, int unum) {
+  if (places_ && places_->side == side && places_->unum == unum) return *places_;
+  Places& found = places_.emplace(Places{side, unum});
+  found.ball = protocol::find_ball(scene_);
   const std::optional<protocol::SceneAgent> agent = protocol::find_agent(scene_, side, unum);
-  if (!agent) return truth;
-
+  if (!agent) return found;
+  found.has_agent = true;
+  const auto& nodes = scene_.nodes();
   // The robot node's direct children are its bodies, in datasheet order.
-  std::vector<std::uint32_t> body_nodes;
   for (std::uint32_t i = agent->root + 1; i < nodes[agent->root].subtree_end; i = nodes[i].subtree_end) {
-    if (nodes[i].kind == protocol::SceneNodeKind::transform) body_nodes.push_back(i);
+    if (nodes[i].kind == protocol::SceneNodeKind::transform) found.bodies.push_back(i);
   }
-  const std::span<const nao::BodySpec> bodies = nao::bodies_of_type(robot_type_);
-  if (body_nodes.empty()) return truth;
-
-  RobotPose pose;
+  if (found.bodies.empty()) return found;
   // The torso is the body carrying the naobody mesh; normally the first child.
-  std::uint32_t torso = body_nodes.front();
+  found.torso = found.bodies.front();
+  const std::uint32_t body_depth = nodes[agent->root].depth + 1;
   for (const protocol::RobotMesh& mesh : protocol::robot_meshes(scene_, *agent)) {
-    if (mesh.body == "lfoot") pose.l_foot_m = position_of(mesh.body_world);
-    if (mesh.body == "rfoot") pose.r_foot_m = position_of(mesh.body_world);
+    std::uint32_t body = mesh.node;
+    while (nodes[body].depth > body_depth) body = nodes[body].parent;
+    if (mesh.body == "lfoot") found.l_foot = body;
+    if (mesh.body == "rfoot") found.r_foot = body;
     if (mesh.body == "naobody") {
-      for (std::uint32_t b : body_nodes) {
-        if (mesh.node > b && mesh.node < nodes[b].subtree_end) torso = b;
+      for (std::uint32_t b : found.bodies) {
+        if (mesh.node > b && mesh.node < nodes[b].subtree_end) found.torso = b;
       }
     }
   }
-  pose.torso_m = position_of(nodes[torso].world);
-  pose.torso_rotation = rotation_of(nodes[torso].world);
+  return found;
+}
 
-  if (body_nodes.size() == bodies.size() && torso == body_nodes.front()) {
+GroundTruth GroundTruthTracker::read(protocol::FieldSide side, int unum) {
+  GroundTruth truth;
+  truth.game_time_s = scene_.state().time_s.value_or(0.0);
+  const Places& at = places(side, unum);
+  const auto& nodes = scene_.nodes();
+  if (at.ball) truth.ball_m = position_of(nodes[*at.ball].world);
+  if (!at.has_agent || at.bodies.empty()) return truth;
+
+  RobotPose pose;
+  if (at.l_foot) pose.l_foot_m = position_of(nodes[*at.l_foot].world);
+  if (at.r_foot) pose.r_foot_m = position_of(nodes[*at.r_foot].world);
+  pose.torso_m = position_of(nodes[at.torso].world);
+  pose.torso_rotation = rotation_of(nodes[at.torso].world);
+
+  const std::span<const nao::BodySpec> bodies = nao::bodies_of_type(robot_type_);
+  if (at.bodies.size() == bodies.size() && at.torso == at.bodies.front()) {
     Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
     double mass = 0.0;
     for (std::size_t i = 0; i < bodies.size(); ++i) {
-      const Eigen::Vector3d centre = position_of(nodes[body_nodes[i]].world);
+      const Eigen::Vector3d centre = position_of(nodes[at.bodies[i]].world);
       weighted += bodies[i].mass_kg * centre;
       mass += bodies[i].mass_kg;
     }

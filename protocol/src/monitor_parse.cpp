@@ -7,6 +7,32 @@ namespace {
 
 using detail::NodeRef;
 
+// A node of an earlier frame made ready for reuse: every field as a new node's, the storage of
+// its strings and vectors kept.
+void clear_keeping_storage(SceneNode& n) {
+  n.kind = SceneNodeKind::transform;
+  n.slt.reset();
+  n.diffuse = n.ambient = n.specular = Rgba{};
+  n.visible.reset();
+  n.transparent = false;
+  n.load.clear();
+  n.load_params.clear();
+  n.scale = {1, 1, 1};
+  n.materials.clear();
+  n.material.clear();
+}
+
+// The next node of `nodes`, reusing the `used`-th one if an earlier frame left it there.
+SceneNode& next_node(std::vector<SceneNode>& nodes, std::size_t& used) {
+  if (used == nodes.size()) {
+    ++used;
+    return nodes.emplace_back();
+  }
+  SceneNode& n = nodes[used++];
+  clear_keeping_storage(n);
+  return n;
+}
+
 struct MonitorReader {
   NumberMode mode;
 
@@ -67,6 +93,7 @@ struct MonitorReader {
     if (!list.is_list() || list.head() != "nd") return bad(list);
     NodeRef at = list.child(1);
     out.kind = SceneNodeKind::unchanged;
+    std::size_t children = 0;
     if (at.valid() && at.is_atom()) {
       const std::string_view type = at.text();
       if (type == "TRF") out.kind = SceneNodeKind::transform;
@@ -80,7 +107,10 @@ struct MonitorReader {
       if (!at.is_list()) return bad(at);
       const std::string_view name = at.head();
       if (name == "nd") {
-        if (auto e = node(at, out.children.emplace_back())) return e;
+        if (auto e = node(at, next_node(out.children, children))) {
+          out.children.resize(children);
+          return e;
+        }
       } else if (name == "SLT") {
         if (!detail::read_values<16>(at, mode, out.slt.emplace())) return bad(at);
       } else if (name == "setDiffuse" || name == "setAmbient" || name == "setSpecular") {
@@ -112,37 +142,56 @@ struct MonitorReader {
       }
       // Other attributes are ignored: RoboViz does the same.
     }
+    out.children.resize(children);
     return std::nullopt;
   }
 };
 
 }  // namespace
 
-Result<MonitorFrame> parse_monitor_frame(std::string_view frame, const MonitorOptions& options) {
-  Document doc;
+Status parse_monitor_frame(std::string_view frame, MonitorFrame& out, const MonitorOptions& options) {
+  thread_local Document doc;
   if (const Status syntax = parse_sexp(frame, doc, options.limits); !syntax) return syntax.error();
   const MonitorReader read{options.numbers};
-  MonitorFrame out;
-  if (doc.root_count() != 3) return Error{0, "monitor frame needs state, header and scene"};
+  out.state = MonitorGameState{};
+  out.kind = MonitorFrameKind::full;
+  out.version_major = 0;
+  out.version_minor = 1;
+  if (doc.root_count() != 3) {
+    out.nodes.clear();
+    return Error{0, "monitor frame needs state, header and scene"};
+  }
+  std::size_t nodes = 0;
+  const auto failed = [&](const Error& error) {
+    out.nodes.resize(nodes);
+    return error;
+  };
   const NodeRef state = *doc.roots().begin();
-  if (!state.is_list()) return Error{state.offset(), "game state must be a list"};
+  if (!state.is_list()) return failed(Error{state.offset(), "game state must be a list"});
   for (NodeRef item : state.children()) {
-    if (!item.is_list()) return Error{item.offset(), "game-state item must be a list"};
-    if (auto e = read.state_item(item, out.state)) return *e;
+    if (!item.is_list()) return failed(Error{item.offset(), "game-state item must be a list"});
+    if (auto e = read.state_item(item, out.state)) return failed(*e);
   }
   const NodeRef header = state.next();
   const std::string_view type = header.head();
-  if (type != "RSG" && type != "RDS") return Error{header.offset(), "header must be RSG or RDS"};
+  if (type != "RSG" && type != "RDS") return failed(Error{header.offset(), "header must be RSG or RDS"});
   out.kind = type == "RSG" ? MonitorFrameKind::full : MonitorFrameKind::delta;
   if (header.size() != 3 || !detail::read_int(header.child(1), NumberMode::strict, out.version_major) ||
       !detail::read_int(header.child(2), NumberMode::strict, out.version_minor)) {
-    return Error{header.offset(), "header needs major and minor version"};
+    return failed(Error{header.offset(), "header needs major and minor version"});
   }
   const NodeRef scene = header.next();
-  if (!scene.is_list()) return Error{scene.offset(), "scene must be a list"};
+  if (!scene.is_list()) return failed(Error{scene.offset(), "scene must be a list"});
   for (NodeRef node : scene.children()) {
-    if (auto e = read.node(node, out.nodes.emplace_back())) return *e;
+    if (auto e = read.node(node, next_node(out.nodes, nodes))) return failed(*e);
   }
+  out.nodes.resize(nodes);
+  return {};
+}
+
+Result<MonitorFrame> parse_monitor_frame(std::string_view frame, const MonitorOptions& options) {
+  MonitorFrame out;
+  if (const Status status = parse_monitor_frame(frame, out, options); !status) return status.error();
   return out;
 }
 

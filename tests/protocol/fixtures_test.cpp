@@ -213,6 +213,24 @@ TEST(protocol_fixtures, EveryMonitorFrameParsesWritesBackAndBuildsTheScene) {
   EXPECT_LT(foot[2], 0.05);
 }
 
+TEST(protocol_fixtures, MonitorFramesParsedIntoOneReusedFrameEqualFreshParses) {
+  // Full frames between deltas (and a bad frame) leave nothing behind in the reused storage.
+  const auto lines = fixture_lines("monitor.txt");
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < lines.size(); ++i) order.push_back(i);
+  for (std::size_t i : {0, 150, 2, 1, 151}) order.push_back(i);
+  MonitorFrame reused;
+  for (std::size_t i : order) {
+    if (i == 150) {
+      ASSERT_FALSE(parse_monitor_frame(lines[i].substr(0, lines[i].size() / 2), reused).ok());
+    }
+    ASSERT_TRUE(parse_monitor_frame(lines[i], reused).ok()) << "monitor.txt:" << i + 1;
+    const auto fresh = parse_monitor_frame(lines[i]);
+    ASSERT_TRUE(fresh.ok());
+    ASSERT_EQ(reused, *fresh) << "monitor.txt:" << i + 1;
+  }
+}
+
 TEST(protocol_fixtures, DecoderReassemblesAWholeRecordingFromRandomChunks) {
   const auto lines = fixture_lines("monitor.agent.txt");
   std::string stream;

@@ -4,7 +4,10 @@
 // masses.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string_view>
+#include <vector>
 
 #include "gaitforge/agent/ground_truth.hpp"
 #include "gaitforge/agent/result.hpp"
@@ -21,14 +24,29 @@ class GroundTruthTracker {
   Result<bool> apply(std::string_view frame);
 
   // The robot (side, unum) and the ball as the scene shows them now.
-  GroundTruth read(protocol::FieldSide side, int unum) const;
+  GroundTruth read(protocol::FieldSide side, int unum);
 
   const protocol::MonitorScene& scene() const { return scene_; }
   int frames() const { return frames_; }
 
  private:
+  // Where the ball and the robot's bodies sit in the scene. A delta keeps the tree of the last
+  // full frame, so they are looked up once per full frame (and per robot asked for).
+  struct Places {
+    protocol::FieldSide side;
+    int unum;
+    std::optional<std::uint32_t> ball;
+    bool has_agent = false;
+    std::vector<std::uint32_t> bodies;  // the robot node's transform children, in order
+    std::uint32_t torso = protocol::kNoNode;
+    std::optional<std::uint32_t> l_foot, r_foot;
+  };
+  const Places& places(protocol::FieldSide side, int unum);
+
   int robot_type_;
   protocol::MonitorScene scene_;
+  protocol::MonitorFrame frame_;  // storage reused from frame to frame
+  std::optional<Places> places_;
   int frames_ = 0;
 };
 

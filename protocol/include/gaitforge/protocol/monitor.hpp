@@ -102,6 +102,9 @@ struct MonitorOptions {
 // Parses a monitor frame: "(<state>)(RSG|RDS major minor)(<nodes>)". Unknown node attributes
 // are ignored; unknown game-state items kept as text.
 Result<MonitorFrame> parse_monitor_frame(std::string_view frame, const MonitorOptions& options = {});
+// The same into `out`, reusing its nodes, strings and vectors from an earlier frame (a monitor
+// client parses every frame into one). After an error `out` holds no usable frame.
+Status parse_monitor_frame(std::string_view frame, MonitorFrame& out, const MonitorOptions& options = {});
 
 // Writers append the real server's bytes, numbers as a default C++ ostream prints them (§8.2).
 void write_monitor_game_state(const MonitorGameState& state, std::string& out);  // "(...)"
