@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib
   slurm-wlm munge                 # the Slurm executor's tests start a one-node cluster
+  linux-perf strace               # tools/bench-trial.sh
 )
 
 missing=()
