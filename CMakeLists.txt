@@ -15,6 +15,11 @@ option(GAITFORGE_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# Installed, the programs live in bin/ and their configs and scripts in share/gaitforge/; each
+# program finds the latter from its own folder by this relative step (paths/), so any prefix works.
+include(GNUInstallDirs)
+file(RELATIVE_PATH GAITFORGE_DATA_DIR_FROM_BIN "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_DATADIR}/gaitforge")
+
 # Recorded rcssserver3d byte streams and the paper live beside the repository.
 set(GAITFORGE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared reference folder (fixtures, spec, paper)")
 set(GAITFORGE_FIXTURES_DIR "${GAITFORGE_SHARED_DIR}/fixtures/rcssserver3d-0.7.3")
@@ -46,6 +51,7 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 
 enable_testing()
 
+add_subdirectory(paths)
 add_subdirectory(nao)
 add_subdirectory(protocol)
 add_subdirectory(sim)
@@ -53,3 +59,11 @@ add_subdirectory(server)
 add_subdirectory(agent)
 add_subdirectory(ga)
 add_subdirectory(tests)
+
+# The programs install from their folders; the files they read and the scripts over their output
+# keep the checkout's layout under share/gaitforge (configs/..., tools/...).
+install(DIRECTORY configs DESTINATION ${CMAKE_INSTALL_DATADIR}/gaitforge)
+install(DIRECTORY tools/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gaitforge/tools USE_SOURCE_PERMISSIONS
+        FILES_MATCHING PATTERN "plot_*.py" PATTERN "compare_*.py" PATTERN "bench*" PATTERN "slurm-cluster.sh")
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+include(cmake/GaitforgePackage.cmake)

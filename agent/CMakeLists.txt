@@ -19,4 +19,5 @@ target_link_libraries(gaitforge_agent
   PRIVATE tomlplusplus::tomlplusplus fmt::fmt spdlog::spdlog Threads::Threads)
 
 add_executable(gaitforge-agent src/main.cpp)
-target_link_libraries(gaitforge-agent PRIVATE gaitforge_agent CLI11::CLI11 fmt::fmt spdlog::spdlog)
+target_link_libraries(gaitforge-agent PRIVATE gaitforge_agent gaitforge_paths CLI11::CLI11 fmt::fmt spdlog::spdlog)
+install(TARGETS gaitforge-agent)

@@ -19,7 +19,6 @@ add_library(gaitforge_ga
   src/results.cpp
   src/rng.cpp
   src/run_folder.cpp
-  src/self_path.cpp
   src/slurm_executor.cpp
   src/slurm_manifest.cpp
   src/slurm_queue.cpp
@@ -29,7 +28,7 @@ target_include_directories(gaitforge_ga PUBLIC include)
 target_link_libraries(gaitforge_ga PUBLIC tomlplusplus::tomlplusplus PRIVATE fmt::fmt Pagmo::pagmo)
 
 add_executable(gaitforge-evolve app/evolve_main.cpp)
-target_link_libraries(gaitforge-evolve PRIVATE gaitforge_ga CLI11::CLI11 fmt::fmt)
+target_link_libraries(gaitforge-evolve PRIVATE gaitforge_ga gaitforge_paths CLI11::CLI11 fmt::fmt)
 # --executor slurm runs this beside gaitforge-evolve on the cluster's nodes.
 add_dependencies(gaitforge-evolve gaitforge-slurm-worker)
 
@@ -37,4 +36,6 @@ add_executable(gaitforge-slurm-worker app/slurm_worker_main.cpp)
 target_link_libraries(gaitforge-slurm-worker PRIVATE gaitforge_ga CLI11::CLI11 fmt::fmt)
 
 add_executable(gaitforge-trial app/trial_main.cpp)
-target_link_libraries(gaitforge-trial PRIVATE gaitforge_ga CLI11::CLI11 fmt::fmt)
+target_link_libraries(gaitforge-trial PRIVATE gaitforge_ga gaitforge_paths CLI11::CLI11 fmt::fmt)
+
+install(TARGETS gaitforge-evolve gaitforge-trial gaitforge-slurm-worker)

@@ -21,7 +21,8 @@ target_compile_definitions(gaitforge_server PRIVATE GAITFORGE_VERSION="${PROJECT
 target_link_libraries(gaitforge_server
   PUBLIC gaitforge_protocol gaitforge_sim gaitforge_nao Eigen3::Eigen Boost::boost spdlog::spdlog fmt::fmt
          Threads::Threads
-  PRIVATE CLI11::CLI11 tomlplusplus::tomlplusplus)
+  PRIVATE CLI11::CLI11 tomlplusplus::tomlplusplus gaitforge_paths)
 
 add_executable(gaitforge-server app/main.cpp)
 target_link_libraries(gaitforge-server PRIVATE gaitforge_server)
+install(TARGETS gaitforge-server)

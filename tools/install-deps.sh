@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config ninja-build
+  dpkg-dev                        # dpkg-shlibdeps: the Debian package's dependencies (cpack -G DEB)
   clang libclang-rt-dev           # libFuzzer and the sanitizer runtime
   libode-dev libeigen3-dev libboost-dev
   libcli11-dev libtomlplusplus-dev libspdlog-dev libfmt-dev libpagmo-dev

@@ -17,6 +17,7 @@
 #include "gaitforge/agent/stop_signal.hpp"
 #include "gaitforge/agent/trace_writer.hpp"
 #include "gaitforge/agent/trial.hpp"
+#include "gaitforge/paths/installed_files.hpp"
 
 namespace {
 
@@ -73,7 +74,8 @@ int main(int argc, char** argv) {
   (void)sync;
   (void)seed;
 
-  const std::string gait_file = !params_path.empty() ? params_path : gait_path;
+  // A gait named as in a checkout (configs/gaits/X.toml) is also found in the installation.
+  const std::string gait_file = gaitforge::paths::find_data_file(!params_path.empty() ? params_path : gait_path).string();
   if (!gait_file.empty()) {
     Result<GaitFile> loaded = load_gait_file(gait_file);
     if (!loaded.ok()) return fail(loaded.error().message);

@@ -15,8 +15,8 @@
 #include "gaitforge/ga/executor_factory.hpp"
 #include "gaitforge/ga/operators.hpp"
 #include "gaitforge/ga/params_file.hpp"
-#include "gaitforge/ga/self_path.hpp"
 #include "gaitforge/ga/stop_signal.hpp"
+#include "gaitforge/paths/installed_files.hpp"
 
 namespace {
 
@@ -54,7 +54,7 @@ int fail(const std::string& message) {
 int main(int argc, char** argv) {
   Options options;
   CLI::App app{"Evolves a gait with the paper's GA through the file loop (params file in, fitness file out)."};
-  auto* config = app.add_option("--config", options.config, "run configuration (configs/ga/paper.toml)");
+  auto* config = app.add_option("--config", options.config, "run configuration (configs/ga/paper.toml; also found in the installed share/gaitforge)");
   auto* out = app.add_option("--out", options.out, "run folder to create");
   auto* resume = app.add_option("--resume", options.resume, "continue the run in this folder");
   app.add_option("--workers", options.workers, "evaluations at once (default: [evaluation] workers, else one per core)");
@@ -71,6 +71,8 @@ int main(int argc, char** argv) {
   resume->excludes(config)->excludes(out)->excludes(seed)->excludes(population)->excludes(generations)->excludes(trial)->excludes(algorithm_flag);
   CLI11_PARSE(app, argc, argv);
   if (options.resume.empty() && options.config.empty()) return fail("give --config FILE --out RUN_DIR, or --resume RUN_DIR");
+  if (!options.config.empty()) options.config = gaitforge::paths::find_data_file(options.config).string();
+  const std::filesystem::path bindir = gaitforge::paths::own_executable_dir();
 
   const bool resuming = !options.resume.empty();
   // Absolute, because every evaluation runs inside its own folder.
@@ -109,7 +111,7 @@ int main(int argc, char** argv) {
   install_stop_handlers();
   Progress progress(stdout, ::isatty(STDOUT_FILENO) != 0, cfg.stop.generations);
   const ExecutorChoice choice{options.executor, workers};
-  auto executor = make_executor(choice, cfg, folder, own_executable_dir(), stop_requested,
+  auto executor = make_executor(choice, cfg, folder, bindir, stop_requested,
                                 [&progress](const std::string& line) { progress.message(line); });
   if (!executor) return fail(executor.error().message);
   const std::string operators =
@@ -119,14 +121,14 @@ int main(int argc, char** argv) {
                                cfg.ga.population, operators, cfg.stop.generations, cfg.seed,
                                describe_executor(choice, cfg)));
 
-  const CoordinatorContext context{cfg, folder, **algorithm, **executor, progress, stop_requested, own_executable_dir()};
+  const CoordinatorContext context{cfg, folder, **algorithm, **executor, progress, stop_requested, bindir};
   auto result = evolve(context);
   if (!result) return fail(result.error().message);
 
   std::printf("stopped: %s after %zu generations\n", std::string(describe(result->reason)).c_str(), result->generations);
   if (std::ifstream table{folder.best_table()}) std::cout << "\n" << table.rdbuf() << "\n";
-  std::printf("gait file: %s\nplot: /usr/bin/python3 tools/plot_fitness.py %s\n", folder.best_gait().c_str(),
-              folder.root.c_str());
+  std::printf("gait file: %s\nplot: /usr/bin/python3 %s %s\n", folder.best_gait().c_str(),
+              gaitforge::paths::find_data_file("tools/plot_fitness.py").c_str(), folder.root.c_str());
   if (result->reason == StopReason::interrupted) {
     std::printf("continue with: gaitforge-evolve --resume %s\n", folder.root.c_str());
     return 128 + stop_signal_number();

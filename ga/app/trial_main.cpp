@@ -3,14 +3,14 @@
 
 #include <CLI/CLI.hpp>
 
-#include "gaitforge/ga/self_path.hpp"
 #include "gaitforge/ga/stop_signal.hpp"
 #include "gaitforge/ga/trial_runner.hpp"
+#include "gaitforge/paths/installed_files.hpp"
 
 int main(int argc, char** argv) {
   using namespace gaitforge::ga;
   TrialRequest request;
-  const std::filesystem::path here = own_executable_dir();
+  const std::filesystem::path here = gaitforge::paths::own_executable_dir();
   request.server = here / "gaitforge-server";
   request.agent = here / "gaitforge-agent";
   std::string params, fitness, trace, server, agent;

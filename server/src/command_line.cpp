@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "gaitforge/paths/installed_files.hpp"
 #include "gaitforge/server/config_file.hpp"
 
 #ifndef GAITFORGE_VERSION
@@ -33,7 +34,9 @@ std::variant<Settings, EarlyExit> parse_command_line(int argc, const char* const
   app.add_option("--max-time", settings.timing.max_time_s, "exit once simulated time passes SECONDS")
       ->check(CLI::NonNegativeNumber);
   std::string config_path;
-  app.add_option("--config", config_path, "TOML file: noise, senses, rules, field, limits")
+  app.add_option("--config", config_path,
+                 "TOML file: noise, senses, rules, field, limits (configs/server/X.toml is also found in the installation)")
+      ->transform([](std::string path) { return paths::find_data_file(path).string(); })
       ->check(CLI::ExistingFile);
   bool no_referee = false;
   app.add_flag("--no-referee", no_referee,
