@@ -115,7 +115,10 @@ class Match {
   void update_self_collisions();
   void lift_all_freezes();
   void generate_percept(Agent& agent);
-  std::vector<protocol::SceneNode> scene_nodes() const;
+  // The whole scene tree, rebuilt (full frames) or, while its shape holds, only its moving
+  // transforms (the ball, the robots' bodies) brought up to date: false if the shape changed.
+  void build_scene();
+  bool move_scene();
   protocol::MonitorGameState monitor_state(bool full);
 
   Settings settings_;
@@ -144,6 +147,7 @@ class Match {
 
   // Monitor bookkeeping: items are sent when they change.
   std::vector<protocol::SceneNode> static_nodes_;
+  std::vector<protocol::SceneNode> scene_;  // the scene as last written
   DeltaEncoder delta_;
   struct SentState {
     bool team_left = false;

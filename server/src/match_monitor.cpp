@@ -4,9 +4,9 @@
 
 namespace gaitforge::server {
 
-std::vector<protocol::SceneNode> Match::scene_nodes() const {
-  std::vector<protocol::SceneNode> nodes = static_nodes_;
-  nodes.push_back(ball_node(sim::ball(world_), settings_.field));
+void Match::build_scene() {
+  scene_ = static_nodes_;
+  scene_.push_back(ball_node(sim::ball(world_), settings_.field));
   std::vector<sim::Transform> bodies;
   for (const auto& agent : agents_) {
     AgentScene scene;
@@ -17,9 +17,20 @@ std::vector<protocol::SceneNode> Match::scene_nodes() const {
       scene.unum = agent.side == TeamSide::none ? 0 : agent.unum;
       scene.right_team = agent.side == TeamSide::right;
     }
-    nodes.push_back(agent_node(scene));
+    scene_.push_back(agent_node(scene));
   }
-  return nodes;
+}
+
+bool Match::move_scene() {
+  if (scene_.size() != static_nodes_.size() + 1 + agents_.size()) return false;
+  move_ball_node(scene_[static_nodes_.size()], sim::ball(world_));
+  std::vector<sim::Transform> bodies;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    bodies.clear();
+    if (agents_[i].robot) sim::body_transforms(world_, *agents_[i].robot, bodies);
+    if (!move_agent_node(scene_[static_nodes_.size() + 1 + i], bodies)) return false;
+  }
+  return true;
 }
 
 protocol::MonitorGameState Match::monitor_state(bool full) {
@@ -75,7 +86,8 @@ std::string Match::full_monitor_frame() {
   protocol::MonitorFrame frame;
   frame.state = monitor_state(true);
   frame.kind = protocol::MonitorFrameKind::full;
-  frame.nodes = scene_nodes();
+  build_scene();
+  frame.nodes = scene_;
   delta_.reset(frame.nodes);
   needs_full_frame_ = false;
   std::string out;
@@ -87,7 +99,9 @@ std::string Match::delta_monitor_frame() {
   protocol::MonitorFrame frame;
   frame.state = monitor_state(false);
   frame.kind = protocol::MonitorFrameKind::delta;
-  frame.nodes = delta_.delta(scene_nodes());
+  // Between full frames only transforms move (anything else sets needs_full_frame_).
+  if (!move_scene()) build_scene();
+  frame.nodes = delta_.delta(scene_);
   std::string out;
   protocol::write_monitor_frame(frame, out);
   return out;

@@ -242,6 +242,17 @@ SceneNode agent_node(const AgentScene& agent) {
   return root;
 }
 
+void move_ball_node(SceneNode& node, const sim::BallState& ball) {
+  node.slt = body_matrix({ball.position_m, ball.rotation});
+}
+
+bool move_agent_node(SceneNode& node, const std::vector<sim::Transform>& bodies) {
+  // agent_node writes one child per body, and none without a body.
+  if (node.children.size() != bodies.size()) return false;
+  for (std::size_t i = 0; i < bodies.size(); ++i) node.children[i].slt = body_matrix(bodies[i]);
+  return true;
+}
+
 void DeltaEncoder::reset(const std::vector<SceneNode>& nodes) {
   sent_transforms_.clear();
   sent_visible_.clear();

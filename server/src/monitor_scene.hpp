@@ -33,6 +33,11 @@ protocol::SceneNode ball_node(const sim::BallState& ball, const FieldSettings& f
 
 protocol::SceneNode agent_node(const AgentScene& agent);
 
+// The same nodes with only their poses set anew (the rest stays as built).
+void move_ball_node(protocol::SceneNode& node, const sim::BallState& ball);
+// False, the node unchanged, when `bodies` do not fit it (a body built or removed since).
+bool move_agent_node(protocol::SceneNode& node, const std::vector<sim::Transform>& bodies);
+
 // A rotation as rcssserver3d computes it from Euler angles: Rx * Ry * Rz in single precision.
 protocol::Matrix4 rotation_xyz_deg(double x_deg, double y_deg, double z_deg);
 

@@ -148,6 +148,39 @@ TEST(ServerMatch, MonitorFramesHaveTheRecordedTreeNodeOrderAndItems) {
   }
 }
 
+TEST(ServerMatch, SceneNodesWithOnlyTheirPosesMovedEqualNodesBuiltAnew) {
+  // Delta frames move the last full frame's tree instead of building the scene again.
+  Fixture f;
+  const Settings settings;
+  const sim::RobotId robot = *f.match.robot_of(f.id);
+  std::vector<sim::Transform> before;
+  std::vector<sim::Transform> after;
+  sim::body_transforms(f.match.world(), robot, before);
+  const sim::BallState ball_before = sim::ball(f.match.world());
+  f.match.agent_frame(f.id, "(lle4 -1)(rae1 2)");
+  f.match.trainer_frame("(ball (pos 1 1 0.5)(vel 1 0.5 0))");
+  for (int i = 0; i < 5; ++i) f.match.step();
+  sim::body_transforms(f.match.world(), robot, after);
+  const sim::BallState ball_after = sim::ball(f.match.world());
+  ASSERT_NE(before.front().position_m, after.front().position_m);
+  ASSERT_NE(ball_before.position_m, ball_after.position_m);
+
+  AgentScene scene{before, 0, 1, false};
+  protocol::SceneNode moved = agent_node(scene);
+  ASSERT_TRUE(move_agent_node(moved, after));
+  scene.bodies = after;
+  EXPECT_EQ(moved, agent_node(scene));
+  protocol::SceneNode ball = ball_node(ball_before, settings.field);
+  move_ball_node(ball, ball_after);
+  EXPECT_EQ(ball, ball_node(ball_after, settings.field));
+  // A body built or removed since is a new tree shape: nothing moved.
+  EXPECT_FALSE(move_agent_node(moved, {}));
+  EXPECT_EQ(moved, agent_node(scene));
+  protocol::SceneNode bodiless = agent_node(AgentScene{});
+  EXPECT_FALSE(move_agent_node(bodiless, after));
+  EXPECT_TRUE(move_agent_node(bodiless, {}));
+}
+
 TEST(ServerMatch, TrainerCommandsActAtTheNextStepInArrivalOrder) {
   Fixture f;
   f.match.trainer_frame("(ball (pos 1 1 0.042))(ball (pos 4 -3 0.042))(playMode PlayOn)");
