@@ -1,9 +1,11 @@
 #include "gaitforge/ga/trial_runner.hpp"
 
 #include <poll.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <regex>
 #include <string>
@@ -30,6 +32,34 @@ bool read_some(int fd, std::string& into, int wait_ms) {
   if (got <= 0) return false;
   into.append(buffer, static_cast<std::size_t>(got));
   return true;
+}
+
+// A descriptor that becomes readable when a child ends (pidfd, Linux 5.3), so that the end of a
+// trial is seen as it happens rather than at the next poll tick. Invalid (-1) where the kernel
+// has none: callers then fall back to polling.
+class ExitWatch {
+ public:
+  explicit ExitWatch(pid_t pid) : fd_(static_cast<int>(::syscall(SYS_pidfd_open, pid, 0))) {}
+  ExitWatch(const ExitWatch&) = delete;
+  ExitWatch& operator=(const ExitWatch&) = delete;
+  ~ExitWatch() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  int fd() const { return fd_; }
+
+ private:
+  int fd_;
+};
+
+// SIGTERM, then SIGKILL if it lingers past `grace`; reaped either way.
+void stop_child(ChildProcess& child, const ExitWatch& watch, std::chrono::milliseconds grace) {
+  child.send(SIGTERM);
+  if (watch.fd() >= 0) {
+    pollfd ended{watch.fd(), POLLIN, 0};
+    ::poll(&ended, 1, static_cast<int>(grace.count()));
+    (void)child.poll();
+  }
+  child.stop(grace);
 }
 
 struct Ports {
@@ -74,6 +104,8 @@ Status run_trial(const TrialRequest& request, const std::function<bool()>& stop_
   agent_argv.insert(agent_argv.end(), {"--seed", std::to_string(request.seed)});
   auto agent = ChildProcess::spawn({agent_argv, {}, {}, false, false});
   if (!agent) return Error{"agent: " + agent.error().message};
+  const ExitWatch agent_exit(agent->pid());
+  const ExitWatch server_exit(server->pid());
 
   const auto deadline = after(request.timeout_s);
   std::optional<Error> failure;
@@ -95,18 +127,22 @@ Status run_trial(const TrialRequest& request, const std::function<bool()>& stop_
       failure = Error{fmt::format("the trial did not finish within {} s", request.timeout_s)};
       break;
     }
-    // Drain the server's stdout so it never blocks on a full pipe; pass it on to our stderr.
-    std::string output;
-    if (server_output_open) {
-      server_output_open = read_some(server->stdout_fd(), output, 10);
+    // Sleep until the agent ends or the server writes; its stdout is drained so that it never
+    // blocks on a full pipe, and passed on to our stderr. A signal ends the wait early.
+    pollfd watch[2];
+    nfds_t count = 0;
+    if (server_output_open) watch[count++] = {server->stdout_fd(), POLLIN, 0};
+    if (agent_exit.fd() >= 0) watch[count++] = {agent_exit.fd(), POLLIN, 0};
+    ::poll(watch, count, agent_exit.fd() >= 0 ? 50 : 10);
+    if (server_output_open && watch[0].revents != 0) {
+      std::string output;
+      server_output_open = read_some(server->stdout_fd(), output, 0);
       if (!output.empty()) std::fputs(output.c_str(), stderr);
-    } else {
-      ::usleep(10000);
     }
   }
   agent->kill();
-  // Stopped by PID: SIGTERM, then SIGKILL if it lingers.
-  server->stop(std::chrono::milliseconds(2000));
+  // Stopped by PID, never by killsim.
+  stop_child(*server, server_exit, std::chrono::milliseconds(2000));
   if (failure) return *failure;
   if (!std::filesystem::exists(request.fitness_out)) {
     return Error{"the agent exited 0 but left no fitness file " + request.fitness_out.string()};
