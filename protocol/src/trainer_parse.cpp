@@ -99,6 +99,8 @@ struct TrainerReader {
       out.emplace_back(KillSim{});
     } else if (name == "getAck") {
       out.emplace_back(GetAck{});
+    } else if (name == "init") {
+      out.emplace_back(MonitorInit{});
     } else {
       out.emplace_back(UnknownTrainerCommand{std::string(name), std::string(list.text())});
       return "unknown command";

@@ -85,6 +85,7 @@ struct TrainerWriter {
   void operator()(const RequestFullState&) const { Command(out, "reqfullstate"); }
   void operator()(const KillSim&) const { Command(out, "killsim"); }
   void operator()(const GetAck&) const { Command(out, "getAck"); }
+  void operator()(const MonitorInit&) const { Command(out, "init"); }
   void operator()(const UnknownTrainerCommand& c) const { out.append(c.text); }
 };
 

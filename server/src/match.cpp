@@ -15,6 +15,7 @@ constexpr double kHearRangeM = 50.0;
 constexpr std::size_t kMaxSayLength = 20;
 constexpr int kHearCreditMax = 2;
 constexpr int kHearCost = 2;
+constexpr std::size_t kQuotedCommandBytes = 60;  // of an ignored trainer command, in its warning
 
 sim::WorldConfig world_config(const Settings& settings) {
   sim::WorldConfig config;
@@ -301,7 +302,8 @@ void Match::remove_body(Agent& agent) {
 void Match::trainer_frame(std::string_view frame) {
   const protocol::TrainerCommands parsed = protocol::parse_trainer_commands(frame);
   for (const auto& warning : parsed.warnings) {
-    spdlog::warn("trainer command ignored: {} at byte {}", warning.reason, warning.offset);
+    spdlog::warn("trainer command ignored: {} at byte {}: {}", warning.reason, warning.offset,
+                 frame.substr(std::min<std::size_t>(warning.offset, frame.size()), kQuotedCommandBytes));
   }
   for (const auto& command : parsed.commands) {
     // killsim needs no cycle: an idle sync-mode server must obey it too.
@@ -343,7 +345,8 @@ void Match::apply_trainer(const protocol::TrainerCommand& command) {
           const Eigen::Vector3d velocity = c.vel_m_s ? Eigen::Vector3d((*c.vel_m_s)[0], (*c.vel_m_s)[1], (*c.vel_m_s)[2]) : now.velocity_m_s;
           if (position.allFinite() && velocity.allFinite()) sim::set_ball(world_, position, velocity);
         } else if constexpr (std::is_same_v<T, protocol::SetAgent>) {
-          if (!c.player.team && !c.player.unum && !c.pos_m && !c.move) {
+          // As upstream: only a player named by both team and unum; anything less clears the selection.
+          if (!c.player.team || !c.player.unum) {
             selected_.reset();
             return;
           }

@@ -29,7 +29,8 @@ TEST(protocol_trainer, RoundTripOfEveryCommandKind) {
       RequestFullState{},
       KillSim{},
       GetAck{},
-      UnknownTrainerCommand{"init", "(init)"},
+      MonitorInit{},
+      UnknownTrainerCommand{"cheat", "(cheat 1)"},
   };
   std::string wire;
   write_trainer_commands(commands, wire);
@@ -39,7 +40,7 @@ TEST(protocol_trainer, RoundTripOfEveryCommandKind) {
             "(agent (team Right)(unum 1)(move -13 0 0.4 -90))(agent (team Left)(unum 2)(battery 1)(temperature 40))"
             "(agent)(select (team Left)(unum 3))(select)(select (unum -1))(kill (team Right)(unum 11))(kill)"
             "(repos (team Left)(unum 5))(repos)(time 12.5)(score (left 1)(right 2))(reqfullstate)(killsim)(getAck)"
-            "(init)");
+            "(init)(cheat 1)");
   const TrainerCommands back = parse_trainer_commands(wire);
   EXPECT_FALSE(back.error);
   ASSERT_EQ(back.warnings.size(), 1u);

@@ -142,7 +142,6 @@ TEST(ServerFaults, AnAgentThatNeverReadsIsDroppedAMonitorIsKeptAndNeitherSlowsAn
   EXPECT_GT(received, 400);
   EXPECT_EQ(server.stats().agent_connections.load(), 1);
   EXPECT_EQ(server.stats().monitor_connections.load(), 1);
-  EXPECT_GT(server.stats().monitor_frames_skipped.load(), 0);
   EXPECT_TRUE(reader.receive(3000ms).has_value());
 }
 

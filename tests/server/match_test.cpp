@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ringbuffer_sink.h>
+#include <spdlog/spdlog.h>
 
 #include "gaitforge/protocol/monitor.hpp"
 #include "gaitforge/protocol/percept.hpp"
@@ -235,14 +237,41 @@ TEST(ServerMatch, KickOffTimeScoreDropBallAndFullStateRequests) {
   EXPECT_NEAR(sim::ball(f.match.world()).position_m.x(), 13.2, 0.02);  // out of the penalty area
 }
 
-TEST(ServerMatch, SelectThenAgentPosMovesTheSelectedRobot) {
+TEST(ServerMatch, AgentActsOnlyOnAPlayerNamedByTeamAndNumberAsUpstream) {
   Fixture f;
-  // On the own half: before kick-off the referee would push it back from the other one.
-  f.match.trainer_frame("(select (team Left)(unum 1))(agent (pos -2 3 0.5))");
+  const auto torso_xy = [&] {
+    const auto at = sim::robot_truth(f.match.world(), *f.match.robot_of(f.id)).torso.position_m;
+    return std::pair{at.x(), at.y()};
+  };
+  const auto before = torso_xy();
+  // rcssserver3d's agent command without both team and unum clears the selection, moving nobody.
+  f.match.trainer_frame("(select (team Left)(unum 1))(agent (pos -2 3 0.5))(agent (team Left)(pos -2 3 0.5))");
   f.match.step();
-  const auto truth = sim::robot_truth(f.match.world(), *f.match.robot_of(f.id));
-  EXPECT_NEAR(truth.torso.position_m.x(), -2.0, 0.01);
-  EXPECT_NEAR(truth.torso.position_m.y(), 3.0, 0.01);
+  EXPECT_NEAR(torso_xy().first, before.first, 0.01);
+  EXPECT_NEAR(torso_xy().second, before.second, 0.01);
+  // On the own half: before kick-off the referee would push it back from the other one.
+  f.match.trainer_frame("(agent (team Left)(unum 1)(pos -2 3 0.5))");
+  f.match.step();
+  EXPECT_NEAR(torso_xy().first, -2.0, 0.01);
+  EXPECT_NEAR(torso_xy().second, 3.0, 0.01);
+}
+
+TEST(ServerMatch, Rcssmonitor3dsInitIsIgnoredWithoutAWarningAnUnknownCommandWithOne) {
+  Fixture f;
+  auto sink = std::make_shared<spdlog::sinks::ringbuffer_sink_mt>(16);
+  sink->set_pattern("%l %v");
+  const auto previous = spdlog::default_logger();
+  spdlog::set_default_logger(std::make_shared<spdlog::logger>("capture", sink));
+  f.match.trainer_frame("(init)");
+  f.match.trainer_frame("(cheat 1)");
+  f.match.step();
+  spdlog::set_default_logger(previous);
+  std::vector<std::string> warnings;
+  for (const std::string& line : sink->last_formatted()) {
+    if (line.rfind("warning", 0) == 0) warnings.push_back(line);
+  }
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("(cheat 1)"), std::string::npos) << warnings[0];
 }
 
 TEST(ServerMatch, AgentPosMovesAFallenRobotRigidly) {

@@ -101,6 +101,11 @@ struct KillSim {
 struct GetAck {
   friend bool operator==(const GetAck&, const GetAck&) = default;
 };
+// (init): the first message of rcssmonitor3d's monitor client. rcssserver3d knows no such
+// command and ignores it; here it is known, so that it is ignored without a warning.
+struct MonitorInit {
+  friend bool operator==(const MonitorInit&, const MonitorInit&) = default;
+};
 
 struct UnknownTrainerCommand {
   std::string name;
@@ -111,7 +116,7 @@ struct UnknownTrainerCommand {
 using TrainerCommand =
     std::variant<SetPlayMode, KickOff, DropBall, SetBall, SetAgent, SelectPlayer, KillPlayer,
                  ReposPlayer, SetGameTime, SetScore, RequestFullState, KillSim, GetAck,
-                 UnknownTrainerCommand>;
+                 MonitorInit, UnknownTrainerCommand>;
 
 struct TrainerCommands {
   std::vector<TrainerCommand> commands;  // in frame order
