@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "gaitforge/protocol/percept.hpp"
+#include "gaitforge/server/config_file.hpp"
 #include "tcp_client.hpp"
 
 namespace gaitforge::server::testing {
@@ -227,6 +228,40 @@ TEST(ServerAgentPort, RealTimeModeSendsPerceptsWithoutWaitingForSyn) {
     EXPECT_NEAR(std::remainder(*p.time_s, 0.02), 0.0, 1e-9);
     previous = *p.time_s;
   }
+}
+
+// What configs/server/optimisation.toml gives a base code's optimisation agent: the beam lands
+// exactly where asked whatever the seed, and every See carries mypos, myorien and ballpos.
+std::vector<protocol::Vision> beamed_agents_vision(std::uint64_t seed) {
+  Settings settings = test_settings();
+  const auto error = apply_config_file(GAITFORGE_SOURCE_DIR "/configs/server/optimisation.toml", settings);
+  EXPECT_FALSE(error.has_value()) << *error;
+  settings.seed = seed;
+  RunningServer server(settings);
+  TcpClient agent(server.agent_port());
+  agent.send_frame("(scene rsg/agent/nao/nao.rsg)(syn)");
+  std::vector<protocol::Vision> seen;
+  for (int i = 0; i < 30; ++i) {
+    const protocol::Percept percept = parse(receive_percept(agent));
+    if (percept.vision) seen.push_back(*percept.vision);
+    agent.send_frame(i == 0 ? "(init (unum 1)(teamname Tuners))(syn)" : i == 2 ? "(beam -3 2 45)(syn)" : "(syn)");
+  }
+  return seen;
+}
+
+TEST(ServerAgentPort, TheOptimisationConfigGivesExactBeamsAndGroundTruthSenses) {
+  const std::vector<protocol::Vision> first = beamed_agents_vision(1);
+  const std::vector<protocol::Vision> second = beamed_agents_vision(2);
+  ASSERT_GE(first.size(), 5u);
+  ASSERT_EQ(first.size(), second.size());
+  const protocol::Vision& last = first.back();
+  ASSERT_TRUE(last.mypos_m && last.myorien_deg && last.ballpos_m);
+  EXPECT_NEAR((*last.mypos_m)[0], -3.0, 0.05);
+  EXPECT_NEAR((*last.mypos_m)[1], 2.0, 0.05);
+  EXPECT_NEAR((*last.ballpos_m)[0], 0.0, 1e-6);
+  // Beam noise would put the robot elsewhere with another seed (up to 5 cm and 10 degrees).
+  EXPECT_EQ(*last.mypos_m, *second.back().mypos_m);
+  EXPECT_EQ(*last.myorien_deg, *second.back().myorien_deg);
 }
 
 }  // namespace
