@@ -1,11 +1,13 @@
 # The NAO agent: gait engine, joint control, fitness, trace, and the connection to a server.
 add_library(gaitforge_agent
   src/fourier_gait.cpp
-  src/paper_walk.cpp
+  src/gait_family.cpp
+  src/motion_template.cpp
   src/gait_file.cpp
   src/motion_plan.cpp
   src/joint_controller.cpp
   src/fitness.cpp
+  src/walk_path.cpp
   src/ground_truth.cpp
   src/trace_writer.cpp
   src/ground_truth_tracker.cpp

@@ -6,6 +6,7 @@ add_library(gaitforge_ga
   src/config.cpp
   src/coordinator.cpp
   src/executor_factory.cpp
+  src/family.cpp
   src/fitness_file.cpp
   src/journal.cpp
   src/local_executor.cpp

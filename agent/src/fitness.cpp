@@ -1,5 +1,7 @@
 #include "gaitforge/agent/fitness.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -35,6 +37,35 @@ bool has_fallen(const Eigen::Vector3d& torso_up_axis, double torso_height_m) {
   return is_tilted_over(torso_up_axis) || !(torso_height_m >= kFallHeightM);
 }
 
+namespace {
+
+struct NamedKind {
+  std::string_view name;
+  FitnessKind kind;
+};
+
+constexpr std::array kFitnessKinds{NamedKind{"walk", FitnessKind::walk}};
+
+}  // namespace
+
+std::optional<FitnessKind> fitness_kind_by_name(std::string_view name) {
+  const auto found = std::find_if(kFitnessKinds.begin(), kFitnessKinds.end(), [&](const NamedKind& k) { return k.name == name; });
+  if (found == kFitnessKinds.end()) return std::nullopt;
+  return found->kind;
+}
+
+std::string fitness_kind_names() {
+  std::string names;
+  for (const NamedKind& kind : kFitnessKinds) names += (names.empty() ? "" : ", ") + std::string(kind.name);
+  return names;
+}
+
+double walk_fitness(const TrialOutcome& outcome, const FitnessSettings& settings, double fall_penalty) {
+  return paper_fitness(outcome.d_ball_m, outcome.theta_rad_s, outcome.fell, fall_penalty) +
+         settings.heading_drift_weight_per_rad * outcome.heading_drift_max_deg * (std::numbers::pi / 180.0) +
+         settings.lateral_deviation_weight_per_m * outcome.lateral_deviation_m;
+}
+
 double paper_fitness(double d_ball_m, double theta_rad_s, bool fell, double fall_penalty) {
   return d_ball_m + theta_rad_s + (fell ? fall_penalty : 0.0);
 }
@@ -47,6 +78,7 @@ Result<bool> write_fitness_file(const std::filesystem::path& path, const TrialOu
     if (!out) return Error{fmt::format("{}: cannot write the fitness file", temporary.string())};
     out << fmt::format(
         "# gaitforge-agent trial result: fitness = d_ball_m + theta_rad_s (+ fall_penalty if fell)\n"
+        "# (+ the [fitness] weights times heading_drift_max_deg in rad and lateral_deviation_m)\n"
         "fitness = {:.17g}\n"
         "d_ball_m = {:.17g}\n"
         "theta_rad_s = {:.17g}\n"
@@ -54,9 +86,15 @@ Result<bool> write_fitness_file(const std::filesystem::path& path, const TrialOu
         "fell_at_s = {:.17g}\n"
         "distance_m = {:.17g}\n"
         "speed_m_s = {:.17g}\n"
-        "sim_time_s = {:.17g}\n",
+        "sim_time_s = {:.17g}\n"
+        "forward_m = {:.17g}\n"
+        "forward_speed_m_s = {:.17g}\n"
+        "heading_drift_deg = {:.17g}\n"
+        "heading_drift_max_deg = {:.17g}\n"
+        "lateral_deviation_m = {:.17g}\n",
         outcome.fitness, outcome.d_ball_m, outcome.theta_rad_s, outcome.fell ? "true" : "false",
-        outcome.fell_at_s, outcome.distance_m, outcome.speed_m_s, outcome.sim_time_s);
+        outcome.fell_at_s, outcome.distance_m, outcome.speed_m_s, outcome.sim_time_s, outcome.forward_m,
+        outcome.forward_speed_m_s, outcome.heading_drift_deg, outcome.heading_drift_max_deg, outcome.lateral_deviation_m);
     out.flush();
     if (!out) return Error{fmt::format("{}: write failed", temporary.string())};
   }

@@ -6,135 +6,30 @@
 #include <sstream>
 #include <string>
 
-#include <fmt/format.h>
-#include <toml++/toml.h>
+#include <fmt/ranges.h>
 
-#include "gaitforge/agent/paper_walk.hpp"
+#include "gaitforge/agent/gait_family.hpp"
+#include "motion_template.hpp"
+#include "toml_reader.hpp"
 
 namespace gaitforge::agent {
 namespace {
 
-// Raised inside the parser only; parse_gait_file turns it into an Error value.
-struct FileError {
-  std::string message;
-};
-
-class Reader {
- public:
-  explicit Reader(std::string_view source) : source_(source) {}
-
-  [[noreturn]] void fail(const toml::node* node, std::string_view key, std::string_view what) const {
-    if (node != nullptr && node->source().begin.line > 0) {
-      throw FileError{fmt::format("{}:{}: {}: {}", source_, node->source().begin.line, key, what)};
-    }
-    throw FileError{fmt::format("{}: {}: {}", source_, key, what)};
-  }
-
-  double number(const toml::node& node, std::string_view key) const {
-    std::optional<double> value = node.value<double>();
-    if (!node.is_number() || !value) fail(&node, key, "expected a number");
-    if (!std::isfinite(*value)) fail(&node, key, "expected a finite number");
-    return *value;
-  }
-
-  double number_in(const toml::table& table, std::string_view table_name, std::string_view key,
-                   double fallback) const {
-    const toml::node* node = table.get(key);
-    return node == nullptr ? fallback : number(*node, qualified(table_name, key));
-  }
-
-  const toml::array& array_of(const toml::node& node, std::string_view key, std::size_t size) const {
-    const toml::array* array = node.as_array();
-    if (array == nullptr) fail(&node, key, "expected an array of numbers");
-    if (size != 0 && array->size() != size) {
-      fail(&node, key, fmt::format("expected {} numbers, found {}", size, array->size()));
-    }
-    return *array;
-  }
-
-  const toml::table& table_of(const toml::node& node, std::string_view key) const {
-    const toml::table* table = node.as_table();
-    if (table == nullptr) fail(&node, key, "expected a table");
-    return *table;
-  }
-
-  void only_keys(const toml::table& table, std::string_view table_name,
-                 std::initializer_list<std::string_view> allowed) const {
-    for (const auto& [key, node] : table) {
-      bool known = false;
-      for (std::string_view name : allowed) known = known || key.str() == name;
-      if (!known) fail(&node, qualified(table_name, key.str()), "unknown key");
-    }
-  }
-
-  static std::string qualified(std::string_view table_name, std::string_view key) {
-    return table_name.empty() ? std::string(key) : fmt::format("{}.{}", table_name, key);
-  }
-
- private:
-  std::string_view source_;
-};
-
-PaperGenes read_genes(const Reader& reader, const toml::table& genes) {
-  PaperGenes result;
-  auto gene = [&](std::string_view name) {
-    const toml::node* node = genes.get(name);
-    if (node == nullptr) reader.fail(&genes, fmt::format("genes.{}", name), "missing gene");
-    return reader.number(*node, fmt::format("genes.{}", name));
-  };
+// [genes] of a params file: exactly the family's genes, in any order.
+std::vector<double> read_genes(const Reader& reader, const toml::table& genes, const GaitFamily& family) {
+  std::vector<double> values(family.genes.size(), 0.0);
   for (const auto& [key, node] : genes) {
-    const std::string_view name = key.str();
-    bool known = name == "T";
-    for (int i = 1; i <= nao::kPaperJointCount; ++i) {
-      known = known || name == fmt::format("A{}", i) || name == fmt::format("phi{}", i) ||
-              name == fmt::format("C{}", i);
+    const std::size_t index = gene_index(family, key.str());
+    if (index == family.genes.size()) {
+      reader.fail(&node, fmt::format("genes.{}", key.str()),
+                  fmt::format("unknown gene (family {} has {})", family.name, fmt::join(family.genes, ", ")));
     }
-    if (!known) reader.fail(&node, fmt::format("genes.{}", name), "unknown gene (A1..A6, phi1..phi6, C1..C6, T)");
+    values[index] = reader.number(node, fmt::format("genes.{}", key.str()));
   }
-  for (int i = 0; i < nao::kPaperJointCount; ++i) {
-    result.amplitude_deg[i] = gene(fmt::format("A{}", i + 1));
-    result.phase_rad[i] = gene(fmt::format("phi{}", i + 1));
-    result.offset_deg[i] = gene(fmt::format("C{}", i + 1));
+  for (std::size_t i = 0; i < family.genes.size(); ++i) {
+    if (!genes.contains(family.genes[i])) reader.fail(&genes, fmt::format("genes.{}", family.genes[i]), "missing gene");
   }
-  result.period_s = gene("T");
-  if (result.period_s <= 0.0) reader.fail(genes.get("T"), "genes.T", "the period must be > 0 s");
-  return result;
-}
-
-FourierGait read_general_gait(const Reader& reader, const toml::table& table) {
-  reader.only_keys(table, "gait", {"period_s", "joints"});
-  FourierGait gait;
-  const toml::node* period = table.get("period_s");
-  if (period == nullptr) reader.fail(&table, "gait.period_s", "missing");
-  gait.period_s = reader.number(*period, "gait.period_s");
-  if (gait.period_s <= 0.0) reader.fail(period, "gait.period_s", "the period must be > 0 s");
-  const toml::node* joints = table.get("joints");
-  if (joints == nullptr) return gait;
-  for (const auto& [key, node] : reader.table_of(*joints, "gait.joints")) {
-    const std::string name = fmt::format("gait.joints.{}", key.str());
-    std::optional<nao::JointId> id = nao::joint_by_effector(key.str());
-    if (!id) id = nao::joint_by_perceptor(key.str());
-    if (!id) reader.fail(&node, name, "unknown joint (use an effector name such as lle3 or a perceptor name such as llj3)");
-    if (find_oscillator(gait, *id) != nullptr) reader.fail(&node, name, "joint given twice");
-    const toml::table& joint = reader.table_of(node, name);
-    reader.only_keys(joint, name, {"offset_deg", "amplitude_deg", "phase_rad"});
-    JointOscillator oscillator{*id, reader.number_in(joint, name, "offset_deg", 0.0), {}};
-    const toml::node* amplitudes = joint.get("amplitude_deg");
-    const toml::node* phases = joint.get("phase_rad");
-    if ((amplitudes == nullptr) != (phases == nullptr)) {
-      reader.fail(&joint, name, "amplitude_deg and phase_rad go together");
-    }
-    if (amplitudes != nullptr) {
-      const toml::array& a = reader.array_of(*amplitudes, name + ".amplitude_deg", 0);
-      const toml::array& p = reader.array_of(*phases, name + ".phase_rad", a.size());
-      for (std::size_t n = 0; n < a.size(); ++n) {
-        oscillator.harmonics.push_back({reader.number(a[n], name + ".amplitude_deg"),
-                                        reader.number(p[n], name + ".phase_rad")});
-      }
-    }
-    gait.joints.push_back(std::move(oscillator));
-  }
-  return gait;
+  return values;
 }
 
 TrialSettings read_trial(const Reader& reader, const toml::table& table) {
@@ -178,30 +73,81 @@ ControlSettings read_control(const Reader& reader, const toml::table& table) {
   return control;
 }
 
-GaitFile read_file(const Reader& reader, const toml::table& root) {
-  reader.only_keys(root, "", {"genes", "gait", "trial", "control"});
+FitnessSettings read_fitness(const Reader& reader, const toml::table& table) {
+  reader.only_keys(table, "fitness", {"kind", "heading_drift_weight_per_rad", "lateral_deviation_weight_per_m"});
+  FitnessSettings fitness;
+  if (table.contains("kind")) {
+    const std::string kind = reader.string_in(table, "fitness", "kind");
+    if (!fitness_kind_by_name(kind)) {
+      reader.fail(table.get("kind"), "fitness.kind", fmt::format("unknown kind (known: {})", fitness_kind_names()));
+    }
+    fitness.kind = *fitness_kind_by_name(kind);
+  }
+  fitness.heading_drift_weight_per_rad =
+      reader.number_in(table, "fitness", "heading_drift_weight_per_rad", fitness.heading_drift_weight_per_rad);
+  fitness.lateral_deviation_weight_per_m =
+      reader.number_in(table, "fitness", "lateral_deviation_weight_per_m", fitness.lateral_deviation_weight_per_m);
+  if (fitness.heading_drift_weight_per_rad < 0.0) {
+    reader.fail(table.get("heading_drift_weight_per_rad"), "fitness.heading_drift_weight_per_rad", "must be >= 0");
+  }
+  if (fitness.lateral_deviation_weight_per_m < 0.0) {
+    reader.fail(table.get("lateral_deviation_weight_per_m"), "fitness.lateral_deviation_weight_per_m", "must be >= 0");
+  }
+  return fitness;
+}
+
+// `family = "path"` is read relative to the folder of the file that names it.
+GaitFamily read_family_key(const Reader& reader, const toml::node& node, const std::filesystem::path& base_dir) {
+  const std::optional<std::string> path = node.value_exact<std::string>();
+  if (!path) reader.fail(&node, "family", "expected a path (string)");
+  std::filesystem::path file(*path);
+  if (file.is_relative()) file = base_dir / file;
+  Result<GaitFamily> family = load_gait_family(file);
+  if (!family.ok()) reader.fail(&node, "family", family.error().message);
+  return std::move(*family);
+}
+
+GaitFile read_file(const Reader& reader, const toml::table& root, const std::filesystem::path& base_dir) {
+  reader.only_keys(root, "", {"family", "genes", "gait", "trial", "control", "fitness"});
   const toml::node* genes = root.get("genes");
   const toml::node* gait = root.get("gait");
+  const toml::node* family_key = root.get("family");
   if ((genes == nullptr) == (gait == nullptr)) {
     reader.fail(genes != nullptr ? genes : gait, "genes/gait",
-                "give exactly one of [genes] (the paper's 19-parameter walk) or [gait] (general)");
+                "give exactly one of [genes] (the paper's 19-parameter walk, or the genes of `family`) or [gait] (general)");
   }
+  if (family_key != nullptr && genes == nullptr) reader.fail(family_key, "family", "a family needs [genes]");
   GaitFile file;
-  file.gait = genes != nullptr ? paper_walk(read_genes(reader, reader.table_of(*genes, "genes")))
-                               : read_general_gait(reader, reader.table_of(*gait, "gait"));
+  if (genes != nullptr) {
+    const GaitFamily family = family_key != nullptr ? read_family_key(reader, *family_key, base_dir) : paper_family();
+    const toml::table& gene_table = reader.table_of(*genes, "genes");
+    const std::vector<double> values = read_genes(reader, gene_table, family);
+    if (family.period_s.gene != FamilyValue::kConstant && !(values[family.period_s.gene] > 0.0)) {
+      const std::string& name = family.genes[family.period_s.gene];
+      reader.fail(gene_table.get(name), fmt::format("genes.{}", name), "the period must be > 0 s");
+    }
+    Result<FourierGait> decoded = decode(family, values);
+    if (!decoded.ok()) reader.fail(genes, "genes", decoded.error().message);
+    file.gait = std::move(*decoded);
+  } else {
+    const MotionTemplate motion = read_motion_template(reader, reader.table_of(*gait, "gait"), "gait", {});
+    file.gait = *decode(GaitFamily{"gait", {}, motion.period_s, motion.joints, {}}, {});
+  }
   if (const toml::node* trial = root.get("trial")) file.trial = read_trial(reader, reader.table_of(*trial, "trial"));
   if (const toml::node* control = root.get("control")) {
     file.control = read_control(reader, reader.table_of(*control, "control"));
   }
+  if (const toml::node* fitness = root.get("fitness")) file.fitness = read_fitness(reader, reader.table_of(*fitness, "fitness"));
   return file;
 }
 
 }  // namespace
 
-Result<GaitFile> parse_gait_file(std::string_view text, std::string_view source_name) {
+Result<GaitFile> parse_gait_file(std::string_view text, std::string_view source_name,
+                                 const std::filesystem::path& base_dir) {
   try {
     const toml::table root = toml::parse(text, source_name);
-    return read_file(Reader(source_name), root);
+    return read_file(Reader(source_name), root, base_dir);
   } catch (const toml::parse_error& error) {
     return Error{fmt::format("{}:{}: {}", source_name, error.source().begin.line, error.description())};
   } catch (const FileError& error) {
@@ -214,7 +160,7 @@ Result<GaitFile> load_gait_file(const std::filesystem::path& path) {
   if (!in) return Error{fmt::format("{}: cannot open the gait file", path.string())};
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_gait_file(text.str(), path.string());
+  return parse_gait_file(text.str(), path.string(), path.parent_path());
 }
 
 }  // namespace gaitforge::agent

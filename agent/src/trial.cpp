@@ -198,6 +198,7 @@ Result<bool> Trial::advance(CycleOutput& out) {
     case Phase::gait: {
       gait_time_s_ = now_s_ - motion_started_at_s_ - plan_->ramp_s();
       oscillation_.add_deg_s(gyro_deg_s_);
+      if (path_ && truth_.robot) path_->add(truth_.robot->torso_m, heading_deg(truth_.robot->torso_rotation));
       const std::optional<double> length =
           config_.use_trainer ? std::optional<double>(config_.gait.trial.length_s) : config_.run_length_s;
       if (fallen() || (length && gait_time_s_ + 1e-9 >= *length)) finish();
@@ -220,7 +221,10 @@ void Trial::start_gait(CycleOutput& out) {
   phase_ = Phase::gait;
   phase_started_at_ = percepts_;
   gait_time_s_ = 0.0;
-  if (truth_.robot) gait_start_torso_m_ = truth_.robot->torso_m;
+  if (truth_.robot) {
+    gait_start_torso_m_ = truth_.robot->torso_m;
+    path_.emplace(truth_.robot->torso_m, heading_deg(truth_.robot->torso_rotation));
+  }
   if (config_.use_trainer) {
     out.trainer_frames.push_back(trainer_frame(protocol::SetPlayMode{"PlayOn"}));
     protocol::SetBall ball;
@@ -263,7 +267,17 @@ TrialOutcome Trial::outcome() const {
     result.distance_m = kNaN;
   }
   result.speed_m_s = gait_time_s_ > 0.0 ? result.distance_m / gait_time_s_ : 0.0;
-  result.fitness = paper_fitness(result.d_ball_m, result.theta_rad_s, result.fell, config_.gait.trial.fall_penalty);
+  if (path_) {
+    result.forward_m = path_->forward_m();
+    result.forward_speed_m_s = gait_time_s_ > 0.0 ? result.forward_m / gait_time_s_ : 0.0;
+    result.heading_drift_deg = path_->heading_drift_deg();
+    result.heading_drift_max_deg = path_->heading_drift_max_deg();
+    result.lateral_deviation_m = path_->lateral_deviation_m();
+  } else if (!truth_.robot) {
+    result.forward_m = result.forward_speed_m_s = kNaN;
+    result.heading_drift_deg = result.heading_drift_max_deg = result.lateral_deviation_m = kNaN;
+  }
+  result.fitness = walk_fitness(result, config_.gait.fitness, config_.gait.trial.fall_penalty);
   return result;
 }
 

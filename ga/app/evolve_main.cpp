@@ -29,10 +29,11 @@ struct Options {
   std::size_t workers = 0;
   std::string executor = "local";
   RunOverrides overrides;
+  std::vector<std::string> initial_files;
 };
 
-// A new run folder: the config as given and the overrides beside it.
-Status create_run_folder(const Options& options, const RunFolder& folder) {
+// A new run folder: the config as given, its family and the overrides beside it.
+Status create_run_folder(const Options& options, const RunConfig& config, const RunFolder& folder) {
   std::error_code error;
   if (std::filesystem::exists(folder.root / "config.toml")) {
     return Error{folder.root.string() + " already holds a run; continue it with --resume " + folder.root.string()};
@@ -41,6 +42,10 @@ Status create_run_folder(const Options& options, const RunFolder& folder) {
   if (error) return Error{"cannot create " + folder.root.string() + ": " + error.message()};
   std::filesystem::copy_file(options.config, folder.config(), error);
   if (error) return Error{"cannot copy " + options.config + ": " + error.message()};
+  if (config.family) {
+    std::filesystem::copy_file(config.family_file, folder.family(), error);
+    if (error) return Error{"cannot copy " + config.family_file.string() + ": " + error.message()};
+  }
   return write_file_atomically(folder.overrides(), overrides_to_toml(options.overrides));
 }
 
@@ -66,9 +71,12 @@ int main(int argc, char** argv) {
   auto* trial = app.add_option("--trial", options.overrides.trial_length_s, "trial length_s in seconds");
   auto* algorithm_flag = app.add_option("--algorithm", options.overrides.algorithm, "optimiser ([ga] algorithm): " + algorithm_name_list())
                              ->check(CLI::IsMember(std::vector<std::string>(algorithm_names().begin(), algorithm_names().end())));
+  auto* sigma0 = app.add_option("--sigma0", options.overrides.sigma0, "cmaes, xnes: initial step as a share of each gene's range ([ga] sigma0)");
+  auto* initial = app.add_option("--initial", options.initial_files,
+                                 "params or gait file whose genes join the initial population (repeatable)");
   config->needs(out);
   out->needs(config);
-  resume->excludes(config)->excludes(out)->excludes(seed)->excludes(population)->excludes(generations)->excludes(trial)->excludes(algorithm_flag);
+  resume->excludes(config)->excludes(out)->excludes(seed)->excludes(population)->excludes(generations)->excludes(trial)->excludes(algorithm_flag)->excludes(initial)->excludes(sigma0);
   CLI11_PARSE(app, argc, argv);
   if (options.resume.empty() && options.config.empty()) return fail("give --config FILE --out RUN_DIR, or --resume RUN_DIR");
   if (!options.config.empty()) options.config = gaitforge::paths::find_data_file(options.config).string();
@@ -84,10 +92,17 @@ int main(int argc, char** argv) {
     options.overrides = *stored;
   } else {
     // Read the config before creating anything, so a bad file leaves no folder behind.
-    if (auto checked = load_run_config(options.config); !checked) return fail(checked.error().message);
-    if (Status s = create_run_folder(options, folder); !s) return fail(s.error().message);
+    auto checked = load_run_config(options.config);
+    if (!checked) return fail(checked.error().message);
+    for (const std::string& file : options.initial_files) {
+      auto genome = read_genome(file, checked->genes);
+      if (!genome) return fail("--initial: " + genome.error().message);
+      options.overrides.initial.push_back(std::move(*genome));
+    }
+    if (Status s = create_run_folder(options, *checked, folder); !s) return fail(s.error().message);
   }
-  auto run_config = load_run_config(folder.config());
+  const bool own_family = std::filesystem::exists(folder.family());
+  auto run_config = load_run_config(folder.config(), own_family ? std::optional(folder.family()) : std::nullopt);
   if (!run_config) return fail(run_config.error().message);
   if (Status s = apply_overrides(*run_config, options.overrides); !s) return fail(s.error().message);
 
@@ -116,8 +131,9 @@ int main(int argc, char** argv) {
   if (!executor) return fail(executor.error().message);
   const std::string operators =
       paper_ga ? fmt::format(" ({} elites, {} crossover, {} mutation)", plan.elites, plan.crossover, plan.mutation) : "";
-  progress.message(fmt::format("{} {}: {}, {} genes, population {}{}, {} generations, seed {}, {}",
-                               resuming ? "resuming" : "run", folder.root.string(), cfg.algorithm, cfg.genes.size(),
+  progress.message(fmt::format("{} {}: {}, {}{} genes, population {}{}, {} generations, seed {}, {}",
+                               resuming ? "resuming" : "run", folder.root.string(), cfg.algorithm,
+                               cfg.family ? "family " + cfg.family->name + ", " : std::string(), cfg.genes.size(),
                                cfg.ga.population, operators, cfg.stop.generations, cfg.seed,
                                describe_executor(choice, cfg)));
 

@@ -13,11 +13,12 @@ namespace gaitforge::ga {
 namespace {
 
 Expected<std::unique_ptr<Algorithm>> make_paper_ga(const RunConfig& config) {
-  return std::unique_ptr<Algorithm>(std::make_unique<PaperGa>(config.ga, config.genes, config.seed));
+  return std::unique_ptr<Algorithm>(std::make_unique<PaperGa>(config.ga, config.genes, config.seed, config.initial));
 }
 
 Expected<std::unique_ptr<Algorithm>> make_pagmo(const RunConfig& config) {
-  return make_pagmo_algorithm(config.algorithm, config.ga.population, config.genes, config.seed);
+  return make_pagmo_algorithm(config.algorithm, {config.ga.population, config.restart_stall_generations, config.sigma0, config.initial},
+                              config.genes, config.seed);
 }
 
 struct Optimiser {

@@ -109,7 +109,8 @@ class ConfigReader {
 
 Status read_ga(const ConfigReader& reader, const toml::table& ga, RunConfig& config) {
   if (Status s = reader.only_known(ga, "ga", {"algorithm", "seed", "population", "elite_count", "crossover_fraction",
-                                              "mutation_rate", "scaling", "selection", "crossover", "mutation"});
+                                              "mutation_rate", "scaling", "selection", "crossover", "mutation",
+                                              "restart_stall_generations", "sigma0"});
       !s) {
     return s;
   }
@@ -122,6 +123,8 @@ Status read_ga(const ConfigReader& reader, const toml::table& ga, RunConfig& con
       reader.number(ga, "ga", "elite_count", config.ga.elite_count, 0, 1e7),
       reader.number(ga, "ga", "crossover_fraction", config.ga.crossover_fraction, 0, 1),
       reader.number(ga, "ga", "mutation_rate", config.ga.mutation_rate, 0, 1),
+      reader.number(ga, "ga", "restart_stall_generations", config.restart_stall_generations, 0, 1e9),
+      reader.number(ga, "ga", "sigma0", config.sigma0, 1e-6, 1),
       reader.choice(ga, "ga", "scaling", {"rank", "linear"}, scaling),
       // The paper's operators, named so the file reads as the paper's settings.
       reader.choice(ga, "ga", "selection", {"roulette"}, ignored),
@@ -155,30 +158,9 @@ Status read_stop(const ConfigReader& reader, const toml::table& stop, RunConfig&
 }
 
 Status read_genes(const ConfigReader& reader, const toml::table& genes, RunConfig& config) {
-  // toml++ keeps keys sorted; the genome follows the order of the file.
-  std::vector<std::pair<const toml::key*, const toml::node*>> entries;
-  for (const auto& [key, node] : genes) entries.emplace_back(&key, &node);
-  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
-    const auto& pa = a.first->source().begin;
-    const auto& pb = b.first->source().begin;
-    return pa.line != pb.line ? pa.line < pb.line : pa.column < pb.column;
-  });
-  for (const auto& [key, node] : entries) {
-    const std::string name = fmt::format("genes.{}", key->str());
-    const toml::array* bounds = node->as_array();
-    std::optional<double> low;
-    std::optional<double> high;
-    if (bounds && bounds->size() == 2) {
-      low = bounds->get(0)->value<double>();
-      high = bounds->get(1)->value<double>();
-    }
-    if (!low || !high) return reader.at(node->source(), name, "must be [low, high]");
-    if (!(std::isfinite(*low) && std::isfinite(*high) && *low <= *high)) {
-      return reader.at(node->source(), name, "needs finite bounds with low <= high");
-    }
-    config.genes.push_back({std::string(key->str()), *low, *high});
-  }
-  if (config.genes.empty()) return Error{fmt::format("{}: table [genes] has no gene", reader.source())};
+  auto bounds = parse_gene_bounds(genes, reader.source());
+  if (!bounds) return bounds.error();
+  config.genes = std::move(*bounds);
   return success();
 }
 
@@ -191,6 +173,39 @@ Status read_trial(const ConfigReader& reader, const toml::table& trial, RunConfi
   double length_s = 0;
   if (Status s = reader.number(trial, "trial", "length_s", length_s, 1e-9, 1e9); !s) return s;
   config.trial = trial;
+  return success();
+}
+
+Status read_fitness(const ConfigReader& reader, const toml::table& fitness, RunConfig& config) {
+  // The agent defines these (agent/README.md); the run checks them before its first trial.
+  if (Status s = reader.only_known(fitness, "fitness", {"kind", "heading_drift_weight_per_rad", "lateral_deviation_weight_per_m"}); !s) {
+    return s;
+  }
+  std::string kind;
+  double weight = 0;
+  Status steps[] = {
+      reader.choice(fitness, "fitness", "kind", {"walk"}, kind),
+      reader.number(fitness, "fitness", "heading_drift_weight_per_rad", weight, 0, 1e9),
+      reader.number(fitness, "fitness", "lateral_deviation_weight_per_m", weight, 0, 1e9),
+  };
+  for (Status& step : steps) {
+    if (!step) return step;
+  }
+  config.fitness = fitness;
+  return success();
+}
+
+Status read_family(const ConfigReader& reader, const toml::node& node, const std::filesystem::path& base_dir,
+                   const std::optional<std::filesystem::path>& family_file, RunConfig& config) {
+  const auto path = node.value_exact<std::string>();
+  if (!path) return reader.at(node.source(), "family", "must be a path (string)");
+  std::filesystem::path file = family_file.value_or(std::filesystem::path(*path));
+  if (file.is_relative()) file = base_dir / file;
+  auto family = load_family(file);
+  if (!family) return reader.at(node.source(), "family", family.error().message);
+  config.genes = family->genes;
+  config.family = std::move(*family);
+  config.family_file = std::filesystem::absolute(file).lexically_normal();
   return success();
 }
 
@@ -256,7 +271,9 @@ Status read_slurm(const ConfigReader& reader, const toml::table& slurm, RunConfi
 
 }  // namespace
 
-Expected<RunConfig> parse_run_config(std::string_view text, std::string_view source_name) {
+Expected<RunConfig> parse_run_config(std::string_view text, std::string_view source_name,
+                                     const std::filesystem::path& base_dir,
+                                     const std::optional<std::filesystem::path>& family_file) {
   toml::table root;
   try {
     root = toml::parse(text, source_name);
@@ -265,7 +282,11 @@ Expected<RunConfig> parse_run_config(std::string_view text, std::string_view sou
     return Error{fmt::format("{}:{}:{}: {}", source_name, where.line, where.column, error.description())};
   }
   const ConfigReader reader(source_name);
-  if (Status s = reader.only_known(root, "", {"ga", "stop", "genes", "trial", "evaluation", "results", "slurm"}); !s) return s.error();
+  if (Status s = reader.only_known(root, "", {"family", "ga", "stop", "genes", "trial", "fitness", "evaluation", "results",
+                                          "slurm"});
+      !s) {
+    return s.error();
+  }
 
   RunConfig config;
   config.evaluation.command = default_evaluation_command();
@@ -274,8 +295,16 @@ Expected<RunConfig> parse_run_config(std::string_view text, std::string_view sou
     bool required;
     Status (*read)(const ConfigReader&, const toml::table&, RunConfig&);
   };
+  const toml::node* family = root.get("family");
+  if (family && root.contains("genes")) {
+    return reader.at(root.get("genes")->source(), "genes", "the family names the genes and their bounds; give one of family and [genes]");
+  }
+  if (family) {
+    if (Status s = read_family(reader, *family, base_dir, family_file, config); !s) return s.error();
+  }
   const Section sections[] = {{"ga", false, read_ga},       {"stop", false, read_stop},
-                              {"genes", true, read_genes},   {"trial", true, read_trial},
+                              {"genes", !family, read_genes}, {"trial", true, read_trial},
+                              {"fitness", false, read_fitness},
                               {"evaluation", false, read_evaluation}, {"results", false, read_results},
                               {"slurm", false, read_slurm}};
   for (const Section& section : sections) {
@@ -288,12 +317,12 @@ Expected<RunConfig> parse_run_config(std::string_view text, std::string_view sou
   return config;
 }
 
-Expected<RunConfig> load_run_config(const std::filesystem::path& file) {
+Expected<RunConfig> load_run_config(const std::filesystem::path& file, const std::optional<std::filesystem::path>& family_file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) return Error{fmt::format("{}: cannot read the file", file.string())};
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_run_config(text.str(), file.string());
+  return parse_run_config(text.str(), file.string(), file.parent_path(), family_file);
 }
 
 Status apply_overrides(RunConfig& config, const RunOverrides& overrides) {
@@ -311,6 +340,14 @@ Status apply_overrides(RunConfig& config, const RunOverrides& overrides) {
   }
   if (overrides.seed) config.seed = *overrides.seed;
   if (overrides.algorithm) config.algorithm = *overrides.algorithm;
+  if (overrides.sigma0) {
+    if (!(*overrides.sigma0 > 0 && *overrides.sigma0 <= 1)) return Error{"--sigma0 must lie in (0, 1]"};
+    config.sigma0 = *overrides.sigma0;
+  }
+  for (const Genome& genome : overrides.initial) {
+    if (const std::string outside = bounds_violation(genome, config.genes); !outside.empty()) return Error{"--initial: " + outside};
+  }
+  config.initial = overrides.initial;
   return success();
 }
 
@@ -321,6 +358,16 @@ std::string overrides_to_toml(const RunOverrides& overrides) {
   if (overrides.trial_length_s) table.insert("trial_length_s", *overrides.trial_length_s);
   if (overrides.seed) table.insert("seed", static_cast<std::int64_t>(*overrides.seed));
   if (overrides.algorithm) table.insert("algorithm", *overrides.algorithm);
+  if (overrides.sigma0) table.insert("sigma0", *overrides.sigma0);
+  if (!overrides.initial.empty()) {
+    toml::array genomes;
+    for (const Genome& genome : overrides.initial) {
+      toml::array genes;
+      for (double gene : genome) genes.push_back(gene);
+      genomes.push_back(std::move(genes));
+    }
+    table.insert("initial", std::move(genomes));
+  }
   std::ostringstream text;
   text << "# Command-line overrides of config.toml; --resume applies them again.\n" << table << "\n";
   return text.str();
@@ -340,7 +387,37 @@ Expected<RunOverrides> load_overrides(const std::filesystem::path& file) {
   if (auto v = table["trial_length_s"].value<double>()) overrides.trial_length_s = *v;
   if (auto v = table["seed"].value<std::int64_t>()) overrides.seed = static_cast<std::uint64_t>(*v);
   if (auto v = table["algorithm"].value<std::string>()) overrides.algorithm = *v;
+  if (auto v = table["sigma0"].value<double>()) overrides.sigma0 = *v;
+  if (const toml::array* genomes = table["initial"].as_array()) {
+    for (const toml::node& genome : *genomes) {
+      Genome genes;
+      if (const toml::array* values = genome.as_array()) {
+        for (const toml::node& value : *values) genes.push_back(value.value<double>().value_or(0.0));
+      }
+      overrides.initial.push_back(std::move(genes));
+    }
+  }
   return overrides;
+}
+
+Expected<Genome> read_genome(const std::filesystem::path& file, std::span<const GeneSpec> genes) {
+  toml::table table;
+  try {
+    table = toml::parse_file(file.string());
+  } catch (const toml::parse_error& error) {
+    return Error{fmt::format("{}:{}: {}", file.string(), error.source().begin.line, error.description())};
+  }
+  const toml::table* values = table["genes"].as_table();
+  if (!values) return Error{file.string() + ": no [genes] table"};
+  Genome genome;
+  for (const GeneSpec& gene : genes) {
+    const auto value = (*values)[gene.name].value<double>();
+    if (!value) return Error{fmt::format("{}: genes.{}: missing or not a number", file.string(), gene.name)};
+    genome.push_back(*value);
+  }
+  if (values->size() != genes.size()) return Error{fmt::format("{}: [genes] holds genes the run does not have", file.string())};
+  if (const std::string outside = bounds_violation(genome, genes); !outside.empty()) return Error{file.string() + ": " + outside};
+  return genome;
 }
 
 std::vector<std::string> default_evaluation_command() {

@@ -91,8 +91,10 @@ class Run {
     return std::nullopt;
   }
 
+  // What the family makes of the asked genomes; an error when the algorithm left the bounds.
+  Expected<std::vector<Realised>> realise_all(std::size_t generation, const std::vector<Genome>& asked) const;
   // The fitness of every genome, evaluating those this run has not seen; nothing if stopped.
-  Expected<std::optional<std::vector<double>>> evaluate(std::size_t generation, const std::vector<Genome>& genomes);
+  Expected<std::optional<std::vector<double>>> evaluate(std::size_t generation, const std::vector<Realised>& genomes);
   Status record_generation(CoordinatorState& state, const std::vector<Genome>& genomes, const std::vector<double>& fitness,
                            double wall);
   Status write_results(const CoordinatorState& state) const;
@@ -105,7 +107,32 @@ class Run {
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 };
 
-Expected<std::optional<std::vector<double>>> Run::evaluate(std::size_t generation, const std::vector<Genome>& genomes) {
+Expected<std::vector<Realised>> Run::realise_all(std::size_t generation, const std::vector<Genome>& asked) const {
+  std::vector<Realised> out;
+  std::size_t repaired = 0;
+  std::size_t rejected = 0;
+  std::string example;
+  for (std::size_t i = 0; i < asked.size(); ++i) {
+    if (const std::string outside = bounds_violation(asked[i], config_.genes); !outside.empty()) {
+      return Error{fmt::format("{} asked for a genome outside the bounds (generation {}, individual {}): {}",
+                               context_.algorithm.name(), generation, i, outside)};
+    }
+    out.push_back(config_.family ? realise(*config_.family, asked[i]) : Realised{asked[i], Verdict::kept, {}});
+    if (out.back().verdict == Verdict::repaired) ++repaired;
+    if (out.back().verdict == Verdict::rejected) ++rejected;
+    if (example.empty()) example = out.back().note;
+  }
+  if (repaired + rejected > 0) {
+    context_.progress.message(fmt::format("gen {}: {} of {} genomes broke a limit of family {}: {} repaired, {} rejected (e.g. {})",
+                                          generation, repaired + rejected, asked.size(), config_.family->name, repaired,
+                                          rejected, example));
+  }
+  return out;
+}
+
+Expected<std::optional<std::vector<double>>> Run::evaluate(std::size_t generation, const std::vector<Realised>& realised) {
+  std::vector<Genome> genomes;
+  for (const Realised& r : realised) genomes.push_back(r.genome);
   std::vector<double> fitness(genomes.size(), 0.0);
   std::vector<EvaluationTask> tasks;
   std::vector<std::vector<std::size_t>> sharing;  // the individuals each task scores
@@ -120,11 +147,21 @@ Expected<std::optional<std::vector<double>>> Run::evaluate(std::size_t generatio
       sharing[task->second].push_back(i);
       continue;
     }
+    if (realised[i].verdict == Verdict::rejected) {
+      const JournalEntry entry{generation, i, genomes[i], config_.evaluation.penalty, 0, true,
+                               "rejected by the family's limits: " + realised[i].note};
+      if (Status s = journal_.append(entry); !s) return s.error();
+      remember(entry);
+      fitness[i] = entry.fitness;
+      continue;
+    }
     const std::filesystem::path dir = context_.folder.individual_dir(generation, i);
     std::error_code error;
     std::filesystem::create_directories(dir, error);
     if (error) return Error{"cannot create " + dir.string() + ": " + error.message()};
-    if (Status s = write_file_atomically(dir / "params.toml", params_text(config_.genes, genomes[i], config_.trial, config_.seed)); !s) {
+    if (Status s = write_file_atomically(dir / "params.toml", params_text(config_, genomes[i], realised[i].verdict == Verdict::repaired
+                                                                                      ? "repaired: " + realised[i].note
+                                                                                      : std::string())); !s) {
       return s.error();
     }
     const CommandPlaceholders values{dir / "params.toml", dir / "fitness.toml", dir / "trace.csv",
@@ -199,7 +236,7 @@ Status Run::write_results(const CoordinatorState& state) const {
   if (!state.best) return success();
   const std::string gait = fmt::format("# The best individual of this run: fitness {}.\n# Replay: gaitforge-agent --params best.toml\n",
                                        state.best->fitness) +
-                           params_text(config_.genes, state.best->genes, config_.trial, config_.seed);
+                           params_text(config_, state.best->genes);
   if (Status s = write_file_atomically(context_.folder.best_gait(), gait); !s) return s;
   std::string table = best_table_markdown(config_.genes, *state.best, config_.row_labels);
   if (const auto known = known_.find(state.best->genes); known != known_.end()) {
@@ -217,9 +254,12 @@ Expected<RunResult> Run::execute(CoordinatorState state) {
     std::optional<StopReason> reason = stop_reason(state, wall_s(at_start));
     if (!reason && context_.stop_requested()) reason = StopReason::interrupted;
     if (!reason) {
-      const std::vector<Genome> genomes = context_.algorithm.ask();
-      auto fitness = evaluate(state.next_generation, genomes);
+      auto realised = realise_all(state.next_generation, context_.algorithm.ask());
+      if (!realised) return realised.error();
+      auto fitness = evaluate(state.next_generation, *realised);
       if (!fitness) return fitness.error();
+      std::vector<Genome> genomes;
+      for (const Realised& r : *realised) genomes.push_back(r.genome);
       if (!*fitness) {
         reason = StopReason::interrupted;
       } else {

@@ -74,10 +74,10 @@ struct UnitCubeProblem {
 
 // Each pagmo algorithm runs one generation per evolve() call and keeps what it adapts between
 // calls (memory = true), so the stored algorithm is the search state at a generation boundary.
-std::optional<pagmo::algorithm> make_uda(std::string_view name, unsigned seed) {
+std::optional<pagmo::algorithm> make_uda(std::string_view name, unsigned seed, double sigma0) {
   constexpr double kTolerance = 1e-9;  // pagmo's own stops off in practice: the coordinator stops runs
-  if (name == "cmaes") return pagmo::algorithm{pagmo::cmaes(1, -1, -1, -1, -1, 0.3, kTolerance, kTolerance, true, true, seed)};
-  if (name == "xnes") return pagmo::algorithm{pagmo::xnes(1, -1, -1, -1, 0.3, kTolerance, kTolerance, true, true, seed)};
+  if (name == "cmaes") return pagmo::algorithm{pagmo::cmaes(1, -1, -1, -1, -1, sigma0, kTolerance, kTolerance, true, true, seed)};
+  if (name == "xnes") return pagmo::algorithm{pagmo::xnes(1, -1, -1, -1, sigma0, kTolerance, kTolerance, true, true, seed)};
   if (name == "pso") {
     pagmo::pso_gen pso(1, 0.7298, 2.05, 2.05, 0.5, 5, 2, 4, true, seed);
     pso.set_bfe(pagmo::bfe{pagmo::member_bfe{}});
@@ -161,14 +161,16 @@ Expected<std::vector<double>> values_from(const toml::table& state, std::string_
 
 class PagmoAlgorithm final : public Algorithm {
  public:
-  PagmoAlgorithm(std::string name, pagmo::algorithm algorithm, std::size_t population, std::vector<GeneSpec> genes,
-                 std::uint64_t seed)
+  PagmoAlgorithm(std::string name, PagmoSettings settings, std::vector<GeneSpec> genes, std::uint64_t seed)
       : name_(std::move(name)),
-        algorithm_(std::move(algorithm)),
-        population_size_(population),
+        settings_(std::move(settings)),
+        algorithm_(*make_uda(name_, epoch_seed(seed, 0), settings_.sigma0)),
+        population_size_(settings_.population),
         genes_(std::move(genes)),
+        seed_(seed),
         rng_(seed),
-        population_seed_(static_cast<unsigned>(seed)) {}
+        population_seed_(static_cast<unsigned>(seed)),
+        restart_stall_generations_(settings_.restart_stall_generations) {}
 
   std::string_view name() const override { return name_; }
 
@@ -179,7 +181,8 @@ class PagmoAlgorithm final : public Algorithm {
       for (std::size_t i = 0; i < population_size_; ++i) {
         Point point;
         for (std::size_t g = 0; g < genes_.size(); ++g) point.push_back(rng.uniform01());
-        asked_.push_back(std::move(point));
+        // The given genomes start the first epoch only; a restart searches afresh.
+        asked_.push_back(restarts_ == 0 && i < settings_.initial.size() ? to_point(settings_.initial[i]) : std::move(point));
       }
     } else {
       asked_ = run_generation().lookup->requested;
@@ -198,6 +201,7 @@ class PagmoAlgorithm final : public Algorithm {
         fitness_.push_back(known_[asked_[i]]);
       }
       known_.clear();
+      note_epoch_progress();
     } else {
       Generation next = run_generation();
       // A generation whose later points depend on earlier fitness needs more than one batch.
@@ -217,6 +221,9 @@ class PagmoAlgorithm final : public Algorithm {
                        {"pagmo_generations", static_cast<std::int64_t>(generations_)},
                        {"batches", static_cast<std::int64_t>(batches_)},
                        {"largest_pagmo_batch", static_cast<std::int64_t>(largest_batch_)},
+                       {"restarts", static_cast<std::int64_t>(restarts_)},
+                       {"epoch_best", epoch_best_},
+                       {"epoch_stall_generations", static_cast<std::int64_t>(epoch_stall_)},
                        {"population", to_toml(points_)},
                        {"fitness", to_toml(fitness_)},
                        {"known_points", to_toml(known_points)},
@@ -251,6 +258,10 @@ class PagmoAlgorithm final : public Algorithm {
     generations_ = static_cast<std::size_t>(state["pagmo_generations"].value_or(std::int64_t{0}));
     batches_ = static_cast<std::size_t>(state["batches"].value_or(std::int64_t{0}));
     largest_batch_ = static_cast<std::size_t>(state["largest_pagmo_batch"].value_or(std::int64_t{0}));
+    restarts_ = static_cast<std::size_t>(state["restarts"].value_or(std::int64_t{0}));
+    epoch_best_ = state["epoch_best"].value_or(std::numeric_limits<double>::max());
+    epoch_stall_ = static_cast<std::size_t>(state["epoch_stall_generations"].value_or(std::int64_t{0}));
+    rng_ = epoch_rng(seed_, restarts_);
     asked_.clear();
     return success();
   }
@@ -281,6 +292,52 @@ class PagmoAlgorithm final : public Algorithm {
     largest_batch_ = std::max(largest_batch_, next.lookup->largest_batch);
     known_.clear();
     ++generations_;
+    note_epoch_progress();
+    if (restart_stall_generations_ > 0 && epoch_stall_ >= restart_stall_generations_) restart();
+  }
+
+  // The best of this epoch (since the start or the last restart) and how long it has stood.
+  void note_epoch_progress() {
+    const double best = *std::min_element(fitness_.begin(), fitness_.end());
+    if (best < epoch_best_ - kImprovement) {
+      epoch_best_ = best;
+      epoch_stall_ = 0;
+    } else {
+      ++epoch_stall_;
+    }
+  }
+
+  // A new epoch: a fresh algorithm with its own seed, and the next ask() draws a new population.
+  void restart() {
+    ++restarts_;
+    algorithm_ = *make_uda(name_, epoch_seed(seed_, restarts_), settings_.sigma0);
+    rng_ = epoch_rng(seed_, restarts_);
+    points_.clear();
+    fitness_.clear();
+    epoch_best_ = std::numeric_limits<double>::max();
+    epoch_stall_ = 0;
+  }
+
+  static unsigned epoch_seed(std::uint64_t seed, std::size_t epoch) {
+    Rng seeds(seed + epoch);
+    return static_cast<unsigned>(seeds.below(1ull << 32));
+  }
+  // Epoch 0 draws the initial population from the run's seed, as before restarts existed.
+  static Rng epoch_rng(std::uint64_t seed, std::size_t epoch) {
+    Rng rng(seed);
+    for (std::size_t i = 0; i < epoch; ++i) rng = Rng(rng.below(1ull << 62) + 1);
+    return rng;
+  }
+
+  static constexpr double kImprovement = 1e-6;
+
+  Point to_point(const Genome& genome) const {
+    Point point;
+    for (std::size_t g = 0; g < genes_.size(); ++g) {
+      const double range = genes_[g].high - genes_[g].low;
+      point.push_back(range > 0 ? std::clamp((genome[g] - genes_[g].low) / range, 0.0, 1.0) : 0.0);
+    }
+    return point;
   }
 
   Genome to_genome(const Point& point) const {
@@ -292,10 +349,12 @@ class PagmoAlgorithm final : public Algorithm {
   }
 
   std::string name_;
+  PagmoSettings settings_;
   pagmo::algorithm algorithm_;
   std::size_t population_size_;
   std::vector<GeneSpec> genes_;
-  Rng rng_;  // draws the initial population; unused once it has been told
+  std::uint64_t seed_;
+  Rng rng_;  // draws the epoch's initial population; unused once it has been told
   unsigned population_seed_;
   std::vector<Point> points_;  // pagmo's population after the last finished generation
   std::vector<double> fitness_;
@@ -304,19 +363,21 @@ class PagmoAlgorithm final : public Algorithm {
   std::size_t generations_ = 0;
   std::size_t batches_ = 0;
   std::size_t largest_batch_ = 0;
+  std::size_t restart_stall_generations_;
+  std::size_t restarts_ = 0;
+  double epoch_best_ = std::numeric_limits<double>::max();
+  std::size_t epoch_stall_ = 0;
 };
 
 }  // namespace
 
-Expected<std::unique_ptr<Algorithm>> make_pagmo_algorithm(std::string_view name, std::size_t population,
+Expected<std::unique_ptr<Algorithm>> make_pagmo_algorithm(std::string_view name, PagmoSettings settings,
                                                           std::vector<GeneSpec> genes, std::uint64_t seed) {
   // CMA-ES, xNES and DE (variant 2) need at least 5 individuals in pagmo 2.18.
-  if (population < 5) return Error{std::string(name) + " needs a population of at least 5"};
-  Rng seeds(seed);
-  auto algorithm = make_uda(name, static_cast<unsigned>(seeds.below(1ull << 32)));
-  if (!algorithm) return Error{"unknown pagmo algorithm '" + std::string(name) + "'"};
-  return std::unique_ptr<Algorithm>(
-      std::make_unique<PagmoAlgorithm>(std::string(name), std::move(*algorithm), population, std::move(genes), seed));
+  if (settings.population < 5) return Error{std::string(name) + " needs a population of at least 5"};
+  if (!(settings.sigma0 > 0 && settings.sigma0 <= 1)) return Error{"sigma0 must lie in (0, 1]"};
+  if (!make_uda(name, 0, settings.sigma0)) return Error{"unknown pagmo algorithm '" + std::string(name) + "'"};
+  return std::unique_ptr<Algorithm>(std::make_unique<PagmoAlgorithm>(std::string(name), std::move(settings), std::move(genes), seed));
 }
 
 }  // namespace gaitforge::ga

@@ -4,8 +4,8 @@
 
 namespace gaitforge::ga {
 
-PaperGa::PaperGa(PaperGaSettings settings, std::vector<GeneSpec> genes, std::uint64_t seed)
-    : settings_(settings), genes_(std::move(genes)), rng_(seed) {}
+PaperGa::PaperGa(PaperGaSettings settings, std::vector<GeneSpec> genes, std::uint64_t seed, std::vector<Genome> initial)
+    : settings_(settings), genes_(std::move(genes)), initial_(std::move(initial)), rng_(seed) {}
 
 GenerationPlan PaperGa::plan() const {
   return plan_generation(settings_.population, settings_.elite_count, settings_.crossover_fraction);
@@ -15,7 +15,10 @@ std::vector<Genome> PaperGa::ask() {
   Rng rng = rng_;
   if (population_.empty()) {
     asked_.clear();
-    for (std::size_t i = 0; i < settings_.population; ++i) asked_.push_back(random_genome(genes_, rng));
+    for (std::size_t i = 0; i < settings_.population; ++i) {
+      Genome random = random_genome(genes_, rng);  // drawn either way: the rest stay as without `initial`
+      asked_.push_back(i < initial_.size() ? initial_[i] : std::move(random));
+    }
   } else {
     asked_ = next_generation(rng);
   }

@@ -2,13 +2,15 @@ gaitforge_add_test(agent_tests
   SOURCES
     fourier_gait_test.cpp
     gait_file_test.cpp
+    gait_family_test.cpp
+    walk_path_test.cpp
     motion_plan_test.cpp
     joint_controller_test.cpp
     fitness_test.cpp
     ground_truth_test.cpp
     replay_server.cpp
     replay_test.cpp
-  LIBS gaitforge_agent fmt::fmt Threads::Threads
+  LIBS gaitforge_agent fmt::fmt tomlplusplus::tomlplusplus Threads::Threads
   SANITIZE
   TIMEOUT 60)
 

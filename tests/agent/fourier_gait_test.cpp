@@ -5,7 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "gaitforge/agent/paper_walk.hpp"
+#include "gaitforge/agent/gait_family.hpp"
+#include "gaitforge/nao/paper_walk.hpp"
 
 namespace gaitforge::agent {
 namespace {
@@ -38,15 +39,37 @@ TEST(AgentFourierGait, VelocityIsTheDerivative) {
   }
 }
 
+// The paper's 19 genes in its family's order: A1..A6, phi1..phi6, C1..C6, T.
+struct PaperGenes {
+  std::vector<double> values = std::vector<double>(nao::kPaperGeneCount, 0.0);
+  double amplitude_deg(int i) const { return values[i]; }
+  double phase_rad(int i) const { return values[nao::kPaperJointCount + i]; }
+  double offset_deg(int i) const { return values[2 * nao::kPaperJointCount + i]; }
+};
+
 PaperGenes some_genes() {
   PaperGenes genes;
   for (int i = 0; i < nao::kPaperJointCount; ++i) {
-    genes.amplitude_deg[i] = 10.0 + i;
-    genes.phase_rad[i] = 0.1 * (i + 1);
-    genes.offset_deg[i] = -5.0 * i;
+    genes.values[i] = 10.0 + i;
+    genes.values[nao::kPaperJointCount + i] = 0.1 * (i + 1);
+    genes.values[2 * nao::kPaperJointCount + i] = -5.0 * i;
   }
-  genes.period_s = 0.5;
+  genes.values.back() = 0.5;
   return genes;
+}
+
+FourierGait paper_walk(const PaperGenes& genes) { return *decode(paper_family(), genes.values); }
+
+TEST(AgentPaperWalk, TheFamilyNamesTheNineteenGenesInTheirOrder) {
+  const GaitFamily& family = paper_family();
+  ASSERT_EQ(family.genes.size(), static_cast<std::size_t>(nao::kPaperGeneCount));
+  EXPECT_EQ(family.genes.front(), "A1");
+  EXPECT_EQ(family.genes[6], "phi1");
+  EXPECT_EQ(family.genes[17], "C6");
+  EXPECT_EQ(family.genes.back(), "T");
+  EXPECT_FALSE(decode(family, std::vector<double>(18, 0.0)).ok());
+  std::vector<double> no_period(19, 0.0);
+  EXPECT_FALSE(decode(family, no_period).ok());
 }
 
 TEST(AgentPaperWalk, MapsNineteenGenesOntoTwelveJoints) {
@@ -61,16 +84,16 @@ TEST(AgentPaperWalk, MapsNineteenGenesOntoTwelveJoints) {
     ASSERT_NE(left, nullptr) << paper.paper_name;
     ASSERT_NE(right, nullptr) << paper.paper_name;
     ASSERT_EQ(left->harmonics.size(), 1u);
-    EXPECT_EQ(left->offset_deg, genes.offset_deg[i]);
-    EXPECT_EQ(left->harmonics[0].amplitude_deg, genes.amplitude_deg[i]);
-    EXPECT_EQ(left->harmonics[0].phase_rad, genes.phase_rad[i]);
-    EXPECT_EQ(right->offset_deg, genes.offset_deg[i]);
+    EXPECT_EQ(left->offset_deg, genes.offset_deg(i));
+    EXPECT_EQ(left->harmonics[0].amplitude_deg, genes.amplitude_deg(i));
+    EXPECT_EQ(left->harmonics[0].phase_rad, genes.phase_rad(i));
+    EXPECT_EQ(right->offset_deg, genes.offset_deg(i));
   }
   // Gene index 1 = shoulder pitch, 2 hip roll, 3 hip pitch, 4 knee, 5 ankle pitch, 6 ankle roll.
-  EXPECT_EQ(find_oscillator(gait, nao::JointId::l_shoulder_pitch)->offset_deg, genes.offset_deg[0]);
-  EXPECT_EQ(find_oscillator(gait, nao::JointId::r_hip_roll)->offset_deg, genes.offset_deg[1]);
-  EXPECT_EQ(find_oscillator(gait, nao::JointId::r_knee)->offset_deg, genes.offset_deg[3]);
-  EXPECT_EQ(find_oscillator(gait, nao::JointId::l_ankle_roll)->offset_deg, genes.offset_deg[5]);
+  EXPECT_EQ(find_oscillator(gait, nao::JointId::l_shoulder_pitch)->offset_deg, genes.offset_deg(0));
+  EXPECT_EQ(find_oscillator(gait, nao::JointId::r_hip_roll)->offset_deg, genes.offset_deg(1));
+  EXPECT_EQ(find_oscillator(gait, nao::JointId::r_knee)->offset_deg, genes.offset_deg(3));
+  EXPECT_EQ(find_oscillator(gait, nao::JointId::l_ankle_roll)->offset_deg, genes.offset_deg(5));
   EXPECT_EQ(find_oscillator(gait, nao::JointId::l_hip_yaw_pitch), nullptr);
 }
 

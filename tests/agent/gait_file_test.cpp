@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "gaitforge/agent/paper_walk.hpp"
+#include "gaitforge/agent/gait_family.hpp"
 
 namespace gaitforge::agent {
 namespace {
@@ -101,7 +101,8 @@ TEST(AgentGaitFile, BadFilesNameFileLineAndKey) {
   EXPECT_EQ(error_of(missing), "bad.toml:1: genes.A4: missing gene");
   std::string unknown(kGenes);
   unknown += "A7 = 3\n";
-  EXPECT_EQ(error_of(unknown), "bad.toml:21: genes.A7: unknown gene (A1..A6, phi1..phi6, C1..C6, T)");
+  EXPECT_EQ(error_of(unknown), "bad.toml:21: genes.A7: unknown gene (family paper-19 has A1, A2, A3, A4, A5, A6, phi1, phi2, phi3, phi4, phi5, "
+            "phi6, C1, C2, C3, C4, C5, C6, T)");
   std::string zero_period(kGenes);
   zero_period.replace(zero_period.find("T = 0.5"), 7, "T = 0.0");
   EXPECT_EQ(error_of(zero_period), "bad.toml:20: genes.T: the period must be > 0 s");
@@ -110,7 +111,8 @@ TEST(AgentGaitFile, BadFilesNameFileLineAndKey) {
   EXPECT_EQ(error_of("[gait]\nperiod_s = 1\n[gait.joints.lle3]\namplitude_deg = [1, 2]\nphase_rad = [0]\n"),
             "bad.toml:5: gait.joints.lle3.phase_rad: expected 2 numbers, found 1");
   EXPECT_EQ(error_of("[trial]\nlength_s = 3\n"),
-            "bad.toml: genes/gait: give exactly one of [genes] (the paper's 19-parameter walk) or [gait] (general)");
+            "bad.toml: genes/gait: give exactly one of [genes] (the paper's 19-parameter walk, or the genes of `family`) or "
+            "[gait] (general)");
   EXPECT_EQ(error_of("[gait]\nperiod_s = 1\n[control]\ngain_per_cycle = 2\n"), "bad.toml:4: control.gain_per_cycle: must lie in (0, 1]");
   EXPECT_EQ(error_of("[gait\nperiod_s = 1\n").rfind("bad.toml:1: ", 0), 0u);
 }

@@ -54,10 +54,12 @@ TEST(ga_number_text, DoublesRoundTripExactlyAndReadAsTomlFloats) {
 }
 
 TEST(ga_params_file, HoldsGenesInOrderAndTheTrialWithTheSeed) {
-  const std::vector<GeneSpec> genes{{"A1", 0, 30}, {"phi1", -3.2, 3.2}, {"T", 0.3, 1}};
+  RunConfig config;
+  config.genes = {{"A1", 0, 30}, {"phi1", -3.2, 3.2}, {"T", 0.3, 1}};
+  config.trial = toml::table{{"length_s", 10.0}, {"start", toml::array{-13.0, 0.0, 0.0}}};
+  config.seed = 42;
   const Genome genome{12.345678901234567, -0.1, 0.5};
-  const toml::table trial{{"length_s", 10.0}, {"start", toml::array{-13.0, 0.0, 0.0}}};
-  const std::string text = params_text(genes, genome, trial, 42);
+  const std::string text = params_text(config, genome);
   EXPECT_EQ(text.rfind("[genes]\nA1 = 12.345678901234567\nphi1 = -0.1\nT = 0.5\n", 0), 0u) << text;
   const toml::table parsed = toml::parse(text);
   EXPECT_EQ(parsed["genes"]["A1"].value<double>(), genome[0]);

@@ -41,7 +41,7 @@ std::vector<EvaluationTask> tasks_for(const test::TempDir& dir, const RunConfig&
   for (std::size_t i = 0; i < genomes.size(); ++i) {
     const std::filesystem::path work = dir.path() / ("ind-" + std::to_string(i));
     std::filesystem::create_directories(work);
-    (void)write_file_atomically(work / "params.toml", params_text(config.genes, genomes[i], config.trial, 1));
+    (void)write_file_atomically(work / "params.toml", params_text(config, genomes[i]));
     tasks.push_back({argv(work), work, work / "fitness.toml", work / "log.txt"});
   }
   return tasks;

@@ -70,6 +70,23 @@ TEST_P(ga_pagmo, ImprovesOnTheInitialPopulationAndReplaysWithItsSeedWhateverTheW
   EXPECT_EQ(search_state(dir.path() / "1"), search_state(run));
 }
 
+TEST(ga_pagmo_restarts, AStalledSearchStartsAgainAndTheRunKeepsItsBestAndReplays) {
+  TempDir dir;
+  SphereRun setup;
+  setup.generations = 12;
+  setup.ga_lines = "restart_stall_generations = 1";
+  const auto config = write_sphere_config(dir.path(), setup);
+  for (const char* name : {"a", "b"}) {
+    const ProgramRun result = run_program(with_algorithm(evolve_command(config, dir.path() / name, 2), "cmaes"), dir.path(), 60);
+    ASSERT_TRUE(result.exit.success()) << result.output;
+  }
+  const toml::table checkpoint = checkpoint_of(dir.path() / "a");
+  EXPECT_GT(checkpoint["algorithm"]["restarts"].value_or(0), 0) << "a one-generation stall restarts";
+  const std::vector<double> bests = generation_bests(dir.path() / "a");
+  EXPECT_LE(checkpoint["run"]["best_fitness"].value_or(1e9), *std::min_element(bests.begin(), bests.end()));
+  EXPECT_EQ(sorted_journal(dir.path() / "a"), sorted_journal(dir.path() / "b"));
+}
+
 // pagmo 2.18's archive of pso_gen leaves out the velocities and particle memories, so a resumed
 // PSO run continues from the restored population with fresh ones: the same up to the checkpoint,
 // its own way after it. The others resume exactly.

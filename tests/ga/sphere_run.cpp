@@ -17,6 +17,7 @@ population = {}
 elite_count = 2
 crossover_fraction = 0.8
 mutation_rate = 0.5
+{}
 
 [stop]
 generations = {}
@@ -38,7 +39,7 @@ retries = 1
 penalty = 1000.0
 workers = {}
 )",
-                                       run.seed, run.population, run.generations, run.stop_lines, command, run.timeout_s, run.workers);
+                                       run.seed, run.population, run.ga_lines, run.generations, run.stop_lines, command, run.timeout_s, run.workers);
   const std::filesystem::path file = dir / "sphere.toml";
   write_text(file, text);
   return file;

@@ -21,6 +21,7 @@ struct SphereRun {
   std::string fault_on;
   bool fault_once = false;
   std::string stop_lines;  // more [stop] settings, as TOML lines
+  std::string ga_lines;    // more [ga] settings, as TOML lines
 };
 
 // Writes the run's config into `dir` and returns its path.

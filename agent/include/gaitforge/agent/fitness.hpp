@@ -1,8 +1,12 @@
-// The paper's fitness (Eq. 8, 9): dBall + theta, plus a penalty when the trial ends in a fall.
+// The trial's fitness: the paper's (Eq. 8, 9) dBall + theta, plus a penalty when the trial ends
+// in a fall, plus the optional terms of the params file's [fitness] table.
 #pragma once
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
 
 #include <Eigen/Core>
 
@@ -31,6 +35,18 @@ bool has_fallen(const Eigen::Vector3d& torso_up_axis, double torso_height_m);
 // The tilt part alone, for when the torso height is unknown (no ground truth).
 bool is_tilted_over(const Eigen::Vector3d& torso_up_axis);
 
+// What a trial scores (the params file's [fitness] kind); the player work adds turning and getting up.
+enum class FitnessKind { walk };
+std::optional<FitnessKind> fitness_kind_by_name(std::string_view name);
+std::string fitness_kind_names();  // "walk, ..." for error messages
+
+// [fitness]: the kind and the weights of the optional terms; all weights 0 is the paper's fitness.
+struct FitnessSettings {
+  FitnessKind kind = FitnessKind::walk;
+  double heading_drift_weight_per_rad = 0.0;    // times the largest |heading drift| during the gait
+  double lateral_deviation_weight_per_m = 0.0;  // times the largest distance from the start heading's line
+};
+
 struct TrialOutcome {
   double fitness = 0.0;
   double d_ball_m = 0.0;     // horizontal torso centre -> ball centre at the end or the fall
@@ -40,9 +56,17 @@ struct TrialOutcome {
   double distance_m = 0.0;   // horizontal torso displacement over the gait phase
   double speed_m_s = 0.0;    // distance_m / gait seconds
   double sim_time_s = 0.0;   // simulated seconds from placement to the end (ramp + gait)
+  // Along and across the torso's heading at the gait's start (walk_path.hpp).
+  double forward_m = 0.0;              // progress along the start heading
+  double forward_speed_m_s = 0.0;      // forward_m / gait seconds
+  double heading_drift_deg = 0.0;      // final heading - start heading, unwrapped
+  double heading_drift_max_deg = 0.0;  // the largest |heading - start heading| during the gait
+  double lateral_deviation_m = 0.0;    // the largest distance from the start heading's line
 };
 
 double paper_fitness(double d_ball_m, double theta_rad_s, bool fell, double fall_penalty);
+// The paper's fitness plus the weighted optional terms of `settings`.
+double walk_fitness(const TrialOutcome& outcome, const FitnessSettings& settings, double fall_penalty);
 
 // TOML, written to a temporary file beside `path` and renamed over it.
 Result<bool> write_fitness_file(const std::filesystem::path& path, const TrialOutcome& outcome);

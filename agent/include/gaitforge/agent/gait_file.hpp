@@ -1,11 +1,13 @@
-// Gait and params files (TOML): the paper's [genes] or a general [gait], plus [trial] and
-// [control]. One format for configs/gaits/*.toml and the GA's params files.
+// Gait and params files (TOML): [genes] of a gait family (`family = "path"`, absent = the paper's
+// 19-gene walk) or a general [gait], plus [trial], [control] and [fitness]. One format for
+// configs/gaits/*.toml and the GA's params files.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <string_view>
 
+#include "gaitforge/agent/fitness.hpp"
 #include "gaitforge/agent/fourier_gait.hpp"
 #include "gaitforge/agent/result.hpp"
 
@@ -34,10 +36,13 @@ struct GaitFile {
   FourierGait gait;
   TrialSettings trial;
   ControlSettings control;
+  FitnessSettings fitness;
 };
 
-// `source_name` names the text in error messages (normally its path).
-Result<GaitFile> parse_gait_file(std::string_view text, std::string_view source_name);
+// `source_name` names the text in error messages (normally its path); a relative `family` path
+// is read from `base_dir`.
+Result<GaitFile> parse_gait_file(std::string_view text, std::string_view source_name,
+                                 const std::filesystem::path& base_dir = ".");
 Result<GaitFile> load_gait_file(const std::filesystem::path& path);
 
 }  // namespace gaitforge::agent

@@ -18,6 +18,7 @@
 #include "gaitforge/agent/motion_plan.hpp"
 #include "gaitforge/agent/result.hpp"
 #include "gaitforge/agent/trace_writer.hpp"
+#include "gaitforge/agent/walk_path.hpp"
 #include "gaitforge/protocol/percept.hpp"
 
 namespace gaitforge::agent {
@@ -116,6 +117,7 @@ class Trial {
   double placed_at_s_ = 0.0;       // sim time of the placement (trial time 0)
   double motion_started_at_s_ = 0.0;
   std::optional<Eigen::Vector3d> gait_start_torso_m_;
+  std::optional<WalkPath> path_;
   double gait_time_s_ = 0.0;
   OscillationMeter oscillation_;
   bool fell_ = false;

@@ -12,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include "gaitforge/ga/expected.hpp"
+#include "gaitforge/ga/family.hpp"
 #include "gaitforge/ga/genome.hpp"
 #include "gaitforge/ga/paper_ga.hpp"
 #include "gaitforge/ga/slurm_settings.hpp"
@@ -39,8 +40,14 @@ struct RunConfig {
   PaperGaSettings ga;
   StopSettings stop;
   std::uint64_t seed = 1;                 // the GA's seed and the simulator seed of every trial
-  std::vector<GeneSpec> genes;            // in file order
+  std::size_t restart_stall_generations = 0;  // pagmo algorithms: restart after this many without progress; 0: never
+  double sigma0 = 0.3;                    // cmaes, xnes: initial step, share of each gene's range
+  std::vector<Genome> initial;            // --initial: first members of the initial population
+  std::vector<GeneSpec> genes;            // in file order: [genes], or the family's
+  std::optional<Family> family;           // `family = "path"`: genes, bounds and coupled constraints
+  std::filesystem::path family_file;      // absolute; written into every params file
   toml::table trial;                      // [trial] as written, passed to every params file
+  toml::table fitness;                    // [fitness] as written (empty: the paper's), passed on too
   EvaluationSettings evaluation;
   std::vector<std::string> row_labels;    // [results] names of the rows of best.md
   SlurmSettings slurm;                    // [slurm]: used by --executor slurm
@@ -53,15 +60,24 @@ struct RunOverrides {
   std::optional<double> trial_length_s;
   std::optional<std::uint64_t> seed;
   std::optional<std::string> algorithm;
+  std::optional<double> sigma0;
+  std::vector<Genome> initial;  // --initial FILE: the genes of params files, read when given
 };
 
-Expected<RunConfig> parse_run_config(std::string_view text, std::string_view source_name);
-Expected<RunConfig> load_run_config(const std::filesystem::path& file);
+// A relative `family` path is read from `base_dir`; `family_file`, when given, is read instead of
+// the path the config names (a run folder keeps its own copy).
+Expected<RunConfig> parse_run_config(std::string_view text, std::string_view source_name,
+                                     const std::filesystem::path& base_dir = ".",
+                                     const std::optional<std::filesystem::path>& family_file = std::nullopt);
+Expected<RunConfig> load_run_config(const std::filesystem::path& file,
+                                    const std::optional<std::filesystem::path>& family_file = std::nullopt);
 
 // Applies and validates the overrides; the messages name the flag.
 Status apply_overrides(RunConfig& config, const RunOverrides& overrides);
 
 std::string overrides_to_toml(const RunOverrides& overrides);
+// The [genes] of a params or gait file as a genome of `genes` (every gene, within its bounds).
+Expected<Genome> read_genome(const std::filesystem::path& file, std::span<const GeneSpec> genes);
 Expected<RunOverrides> load_overrides(const std::filesystem::path& file);
 
 // The evaluation command used when the config names none: gaitforge-trial beside this program.

@@ -15,8 +15,18 @@
 
 namespace gaitforge::ga {
 
-// "cmaes", "xnes", "pso" (pagmo::pso_gen) or "de"; population is pagmo's population size.
-Expected<std::unique_ptr<Algorithm>> make_pagmo_algorithm(std::string_view name, std::size_t population,
+// "cmaes", "xnes", "pso" (pagmo::pso_gen) or "de"; population is pagmo's population size. With
+// restart_stall_generations > 0, a search whose best has not improved for that many generations
+// starts again from a new random population and a fresh algorithm (the run keeps its best).
+// `initial` genomes take the first places of the first population; sigma0 is CMA-ES's and
+// xNES's initial step, as a share of each gene's range.
+struct PagmoSettings {
+  std::size_t population = 20;
+  std::size_t restart_stall_generations = 0;
+  double sigma0 = 0.3;
+  std::vector<Genome> initial;
+};
+Expected<std::unique_ptr<Algorithm>> make_pagmo_algorithm(std::string_view name, PagmoSettings settings,
                                                           std::vector<GeneSpec> genes, std::uint64_t seed);
 
 }  // namespace gaitforge::ga

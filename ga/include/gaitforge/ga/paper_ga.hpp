@@ -22,7 +22,8 @@ struct PaperGaSettings {
 
 class PaperGa final : public Algorithm {
  public:
-  PaperGa(PaperGaSettings settings, std::vector<GeneSpec> genes, std::uint64_t seed);
+  // `initial` genomes take the first places of the initial population; random ones fill the rest.
+  PaperGa(PaperGaSettings settings, std::vector<GeneSpec> genes, std::uint64_t seed, std::vector<Genome> initial = {});
 
   std::string_view name() const override { return "paper-ga"; }
   std::vector<Genome> ask() override;
@@ -37,6 +38,7 @@ class PaperGa final : public Algorithm {
 
   PaperGaSettings settings_;
   std::vector<GeneSpec> genes_;
+  std::vector<Genome> initial_;
   Rng rng_;
   // The last evaluated population; empty before the first tell().
   std::vector<Individual> population_;

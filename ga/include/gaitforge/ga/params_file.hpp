@@ -1,4 +1,5 @@
-// The params file of the file loop: [genes] name = value and [trial] (ARCHITECTURE.md).
+// The params file of the file loop: `family`, [genes] name = value, [trial] and [fitness]
+// (ARCHITECTURE.md).
 #pragma once
 
 #include <cstdint>
@@ -8,13 +9,14 @@
 
 #include <toml++/toml.h>
 
+#include "gaitforge/ga/config.hpp"
 #include "gaitforge/ga/expected.hpp"
 #include "gaitforge/ga/genome.hpp"
 
 namespace gaitforge::ga {
 
-std::string params_text(std::span<const GeneSpec> genes, const Genome& genome, const toml::table& trial,
-                        std::uint64_t seed);
+// `note` (e.g. how a genome was repaired) goes first, as comment lines.
+std::string params_text(const RunConfig& config, const Genome& genome, std::string_view note = {});
 // Written through a temporary file and a rename, so a reader never sees half of it.
 Status write_file_atomically(const std::filesystem::path& file, std::string_view text);
 

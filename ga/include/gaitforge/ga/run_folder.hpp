@@ -11,6 +11,8 @@ struct RunFolder {
 
   std::filesystem::path config() const { return root / "config.toml"; }
   std::filesystem::path overrides() const { return root / "overrides.toml"; }
+  // The config's gait family as it was when the run began; every params file names this copy.
+  std::filesystem::path family() const { return root / "family.toml"; }
   std::filesystem::path checkpoint() const { return root / "checkpoint.toml"; }
   std::filesystem::path journal() const { return root / "evaluations.csv"; }
   std::filesystem::path generations() const { return root / "generations.csv"; }

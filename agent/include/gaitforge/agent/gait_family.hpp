@@ -1,0 +1,70 @@
+// A gait family (configs/families/*.toml, ARCHITECTURE.md "Params file"): a template motion
+// whose values are numbers or gene names, loaded once into an immutable value; decode() turns a
+// genome into the gait it stands for. The genes' bounds and coupled constraints in the same file
+// are the optimiser's (ga/), the agent reads only the gene names and the motion.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gaitforge/agent/fourier_gait.hpp"
+#include "gaitforge/agent/result.hpp"
+#include "gaitforge/nao/joints.hpp"
+
+namespace gaitforge::agent {
+
+// A template value: a constant, or the value of the family's gene `gene`.
+struct FamilyValue {
+  static constexpr std::size_t kConstant = static_cast<std::size_t>(-1);
+  double constant = 0.0;
+  std::size_t gene = kConstant;
+};
+
+struct FamilyHarmonic {
+  FamilyValue amplitude_deg;
+  FamilyValue phase_rad;
+};
+
+struct FamilyJoint {
+  nao::JointId joint{};
+  FamilyValue offset_deg;
+  std::vector<FamilyHarmonic> harmonics;  // harmonics[n-1] oscillates at n / T
+};
+
+// `joint` follows `from` (a joint of the template): f(t) = ±C ± sum A_n sin(n w (t + shift T) + phi_n).
+// The paper's right pitch joints are {shift 0.5}, its right roll joints a plain copy.
+struct MirrorRule {
+  nao::JointId joint{};
+  nao::JointId from{};
+  double shift_periods = 0.0;
+  bool negate_offset = false;
+  bool negate_amplitude = false;
+};
+
+struct GaitFamily {
+  std::string name;
+  std::vector<std::string> genes;  // in the family file's order: the genome's order
+  FamilyValue period_s;
+  std::vector<FamilyJoint> joints;
+  std::vector<MirrorRule> mirrors;
+};
+
+// The paper's 19-gene symmetric walk (A1..A6, phi1..phi6, C1..C6, T): the family of a params
+// file without `family = "path"`.
+const GaitFamily& paper_family();
+
+// `source_name` names the text in error messages (normally its path).
+Result<GaitFamily> parse_gait_family(std::string_view text, std::string_view source_name);
+Result<GaitFamily> load_gait_family(const std::filesystem::path& path);
+
+// The gait of `genes` (one value per family gene, in order). Errors: a count that does not match,
+// a period that is not > 0.
+Result<FourierGait> decode(const GaitFamily& family, std::span<const double> genes);
+
+std::size_t gene_index(const GaitFamily& family, std::string_view name);  // genes.size() if absent
+
+}  // namespace gaitforge::agent

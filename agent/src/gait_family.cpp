@@ -1,0 +1,166 @@
+#include "gaitforge/agent/gait_family.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "gaitforge/nao/paper_walk.hpp"
+#include "motion_template.hpp"
+#include "toml_reader.hpp"
+
+namespace gaitforge::agent {
+namespace {
+
+std::vector<std::string> read_gene_names(const Reader& reader, const toml::table& genes) {
+  // toml++ keeps keys sorted; the genome follows the order of the file.
+  std::vector<std::pair<toml::source_position, std::string>> entries;
+  for (const auto& [key, node] : genes) {
+    if (!node.is_array()) reader.fail(&node, fmt::format("genes.{}", key.str()), "expected [low, high]");
+    entries.emplace_back(key.source().begin, std::string(key.str()));
+  }
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+    return a.first.line != b.first.line ? a.first.line < b.first.line : a.first.column < b.first.column;
+  });
+  std::vector<std::string> names;
+  for (auto& entry : entries) names.push_back(std::move(entry.second));
+  if (names.empty()) reader.fail(&genes, "genes", "the family has no gene");
+  return names;
+}
+
+std::vector<MirrorRule> read_mirrors(const Reader& reader, const toml::node& node, const std::vector<FamilyJoint>& joints) {
+  const toml::array* rules = node.as_array();
+  if (rules == nullptr) reader.fail(&node, "mirror", "expected [[mirror]] tables");
+  std::vector<MirrorRule> out;
+  for (const toml::node& item : *rules) {
+    const toml::table& rule = reader.table_of(item, "mirror");
+    reader.only_keys(rule, "mirror", {"joint", "from", "shift_periods", "negate_offset", "negate_amplitude"});
+    MirrorRule mirror;
+    mirror.joint = read_joint_name(reader, rule, "mirror.joint", "joint");
+    mirror.from = read_joint_name(reader, rule, "mirror.from", "from");
+    const bool in_template = std::any_of(joints.begin(), joints.end(), [&](const FamilyJoint& j) { return j.joint == mirror.from; });
+    if (!in_template) reader.fail(&rule, "mirror.from", "names no joint of [motion.joints]");
+    const bool taken = std::any_of(joints.begin(), joints.end(), [&](const FamilyJoint& j) { return j.joint == mirror.joint; }) ||
+                       std::any_of(out.begin(), out.end(), [&](const MirrorRule& m) { return m.joint == mirror.joint; });
+    if (taken) reader.fail(&rule, "mirror.joint", "this joint already has a motion");
+    mirror.shift_periods = reader.number_in(rule, "mirror", "shift_periods", 0.0);
+    mirror.negate_offset = reader.boolean_in(rule, "mirror", "negate_offset", false);
+    mirror.negate_amplitude = reader.boolean_in(rule, "mirror", "negate_amplitude", false);
+    out.push_back(mirror);
+  }
+  return out;
+}
+
+GaitFamily read_family(const Reader& reader, const toml::table& root) {
+  // [speed], [range] and [family].repair are the optimiser's; they are checked by ga/.
+  reader.only_keys(root, "", {"family", "genes", "motion", "mirror", "speed", "range"});
+  GaitFamily family;
+  const toml::node* header = root.get("family");
+  if (header == nullptr) reader.fail(&root, "family", "missing table [family] (name, kind)");
+  const toml::table& about = reader.table_of(*header, "family");
+  family.name = reader.string_in(about, "family", "name");
+  const std::string kind = reader.string_in(about, "family", "kind");
+  if (kind != "periodic") {
+    reader.fail(about.get("kind"), "family.kind", "only \"periodic\" families are read by this agent");
+  }
+  const toml::node* genes = root.get("genes");
+  if (genes == nullptr) reader.fail(&root, "genes", "missing table [genes]");
+  family.genes = read_gene_names(reader, reader.table_of(*genes, "genes"));
+  const toml::node* motion = root.get("motion");
+  if (motion == nullptr) reader.fail(&root, "motion", "missing table [motion]");
+  MotionTemplate periodic = read_motion_template(reader, reader.table_of(*motion, "motion"), "motion", family.genes);
+  family.period_s = periodic.period_s;
+  family.joints = std::move(periodic.joints);
+  if (const toml::node* mirror = root.get("mirror")) family.mirrors = read_mirrors(reader, *mirror, family.joints);
+  return family;
+}
+
+double value_of(const FamilyValue& value, std::span<const double> genes) {
+  return value.gene == FamilyValue::kConstant ? value.constant : genes[value.gene];
+}
+
+JointOscillator realise(const FamilyJoint& joint, std::span<const double> genes) {
+  JointOscillator oscillator{joint.joint, value_of(joint.offset_deg, genes), {}};
+  for (const FamilyHarmonic& h : joint.harmonics) {
+    oscillator.harmonics.push_back({value_of(h.amplitude_deg, genes), value_of(h.phase_rad, genes)});
+  }
+  return oscillator;
+}
+
+JointOscillator mirrored(const JointOscillator& from, const MirrorRule& rule) {
+  JointOscillator out{rule.joint, rule.negate_offset ? -from.offset_deg : from.offset_deg, {}};
+  for (std::size_t i = 0; i < from.harmonics.size(); ++i) {
+    const double n = static_cast<double>(i + 1);
+    const Harmonic& h = from.harmonics[i];
+    out.harmonics.push_back({rule.negate_amplitude ? -h.amplitude_deg : h.amplitude_deg,
+                             h.phase_rad + n * 2.0 * std::numbers::pi * rule.shift_periods});
+  }
+  return out;
+}
+
+GaitFamily build_paper_family() {
+  GaitFamily family;
+  family.name = "paper-19";
+  for (const char* prefix : {"A", "phi", "C"}) {
+    for (int i = 1; i <= nao::kPaperJointCount; ++i) family.genes.push_back(fmt::format("{}{}", prefix, i));
+  }
+  family.genes.push_back("T");
+  auto gene = [&](std::size_t index) { return FamilyValue{0.0, index}; };
+  const std::size_t n = nao::kPaperJointCount;
+  family.period_s = gene(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const nao::PaperJoint& paper = nao::kPaperJoints[i];
+    family.joints.push_back({paper.left, gene(2 * n + i), {{gene(i), gene(n + i)}}});
+    // Right pitch joints run half a period behind (phase + pi); right roll joints copy the left.
+    family.mirrors.push_back({paper.right, paper.left, paper.right_adds_pi ? 0.5 : 0.0, false, false});
+  }
+  return family;
+}
+
+}  // namespace
+
+const GaitFamily& paper_family() {
+  static const GaitFamily family = build_paper_family();
+  return family;
+}
+
+std::size_t gene_index(const GaitFamily& family, std::string_view name) {
+  return static_cast<std::size_t>(std::find(family.genes.begin(), family.genes.end(), name) - family.genes.begin());
+}
+
+Result<GaitFamily> parse_gait_family(std::string_view text, std::string_view source_name) {
+  try {
+    const toml::table root = toml::parse(text, source_name);
+    return read_family(Reader(source_name), root);
+  } catch (const toml::parse_error& error) {
+    return Error{fmt::format("{}:{}: {}", source_name, error.source().begin.line, error.description())};
+  } catch (const FileError& error) {
+    return Error{error.message};
+  }
+}
+
+Result<GaitFamily> load_gait_family(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{fmt::format("{}: cannot open the gait family file", path.string())};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_gait_family(text.str(), path.string());
+}
+
+Result<FourierGait> decode(const GaitFamily& family, std::span<const double> genes) {
+  if (genes.size() != family.genes.size()) {
+    return Error{fmt::format("family {}: {} genes given, the family has {}", family.name, genes.size(), family.genes.size())};
+  }
+  FourierGait gait;
+  gait.period_s = value_of(family.period_s, genes);
+  if (!(gait.period_s > 0.0)) return Error{fmt::format("family {}: the period must be > 0 s, is {}", family.name, gait.period_s)};
+  for (const FamilyJoint& joint : family.joints) gait.joints.push_back(realise(joint, genes));
+  for (const MirrorRule& rule : family.mirrors) {
+    const JointOscillator* from = find_oscillator(gait, rule.from);
+    gait.joints.push_back(mirrored(*from, rule));
+  }
+  return gait;
+}
+
+}  // namespace gaitforge::agent

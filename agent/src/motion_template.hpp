@@ -1,0 +1,27 @@
+// The periodic motion of a gait family's [motion] and a gait file's [gait]: period_s and
+// joints.<name>.{offset_deg, amplitude_deg, phase_rad}, each value a number or a gene's name.
+// Private to the agent's sources.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gaitforge/agent/gait_family.hpp"
+#include "toml_reader.hpp"
+
+namespace gaitforge::agent {
+
+struct MotionTemplate {
+  FamilyValue period_s;
+  std::vector<FamilyJoint> joints;
+};
+
+// `genes` are the names a value may use; with none every value must be a number.
+MotionTemplate read_motion_template(const Reader& reader, const toml::table& table, std::string_view table_name,
+                                    const std::vector<std::string>& genes);
+
+// A joint named by its effector (lle3) or perceptor (llj3) name, from table[key].
+nao::JointId read_joint_name(const Reader& reader, const toml::table& table, std::string_view name, std::string_view key);
+
+}  // namespace gaitforge::agent
