@@ -131,12 +131,12 @@ TEST(ga_family, TheFastWalkConfigTakesGenesAndBoundsFromItsFamily) {
   EXPECT_EQ(config->genes.back().low, 0.25);
   EXPECT_EQ(config->family->speed_limits.size(), 6u);
   EXPECT_TRUE(config->family_file.is_absolute());
-  EXPECT_EQ(config->fitness["heading_drift_weight_per_rad"].value<double>(), 3.0);
+  EXPECT_EQ(config->fitness["heading_drift_weight_per_rad"].value<double>(), 1.0);
   // Every params file names the family and carries the fitness table.
   const std::string params = params_text(*config, Genome(19, 0.5), "repaired: speed x");
   const toml::table parsed = toml::parse(params);
   EXPECT_EQ(parsed["family"].value<std::string>(), config->family_file.string());
-  EXPECT_EQ(parsed["fitness"]["lateral_deviation_weight_per_m"].value<double>(), 1.0);
+  EXPECT_EQ(parsed["fitness"]["lateral_deviation_weight_per_m"].value<double>(), 0.5);
   EXPECT_EQ(params.rfind("# repaired: speed x\n", 0), 0u);
 }
 
