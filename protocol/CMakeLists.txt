@@ -12,6 +12,7 @@ add_library(gaitforge_protocol
   src/trainer_write.cpp
   src/monitor_parse.cpp
   src/monitor_write.cpp
+  src/monitor_log.cpp
   src/monitor_scene.cpp
   src/roboviz_rules.cpp
 )

@@ -9,6 +9,7 @@ add_library(gaitforge_server STATIC
   src/match.cpp
   src/match_monitor.cpp
   src/match_percept.cpp
+  src/monitor_log_writer.cpp
   src/monitor_scene.cpp
   src/play_mode.cpp
   src/roster.cpp

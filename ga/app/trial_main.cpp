@@ -13,12 +13,13 @@ int main(int argc, char** argv) {
   const std::filesystem::path here = gaitforge::paths::own_executable_dir();
   request.server = here / "gaitforge-server";
   request.agent = here / "gaitforge-agent";
-  std::string params, fitness, trace, server, agent;
+  std::string params, fitness, trace, monitor_log, server, agent;
 
   CLI::App app{"Runs one trial: a sync-mode gaitforge-server on free ports and gaitforge-agent against it."};
   app.add_option("--params", params, "params file ([genes] and [trial])")->required();
   app.add_option("--fitness-out", fitness, "fitness file the agent writes")->required();
   app.add_option("--trace-out", trace, "trace file the agent writes");
+  app.add_option("--monitor-log", monitor_log, "the server records the trial's monitor stream to FILE");
   app.add_option("--seed", request.seed, "simulator seed");
   app.add_option("--server", server, "server program (default: gaitforge-server beside this program)");
   app.add_option("--agent", agent, "agent program (default: gaitforge-agent beside this program)");
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   request.params = params;
   request.fitness_out = fitness;
   request.trace_out = trace;
+  request.monitor_log = monitor_log;
   if (!server.empty()) request.server = server;
   if (!agent.empty()) request.agent = agent;
 

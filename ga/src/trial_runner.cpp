@@ -88,9 +88,10 @@ Expected<Ports> await_ports(ChildProcess& server, double timeout_s, const std::f
 }  // namespace
 
 Status run_trial(const TrialRequest& request, const std::function<bool()>& stop_requested) {
-  auto server = ChildProcess::spawn({{request.server.string(), "--sync", "--agent-port", "0", "--server-port", "0",
-                                      "--no-referee", "--seed", std::to_string(request.seed), "--quiet"},
-                                     {}, {}, true, false});
+  std::vector<std::string> server_argv{request.server.string(), "--sync", "--agent-port", "0", "--server-port", "0",
+                                       "--no-referee", "--seed", std::to_string(request.seed), "--quiet"};
+  if (!request.monitor_log.empty()) server_argv.insert(server_argv.end(), {"--monitor-log", request.monitor_log.string()});
+  auto server = ChildProcess::spawn({server_argv, {}, {}, true, false});
   if (!server) return Error{"server: " + server.error().message};
   auto ports = await_ports(*server, request.startup_timeout_s, stop_requested);
   if (!ports) return ports.error();

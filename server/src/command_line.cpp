@@ -41,6 +41,10 @@ std::variant<Settings, EarlyExit> parse_command_line(int argc, const char* const
   bool no_referee = false;
   app.add_flag("--no-referee", no_referee,
                "no play-mode rules (kick-off, out, goals); the self-collision freeze stays on");
+  app.add_option("--monitor-log", settings.monitor_log.path,
+                 "record the monitor stream to FILE as rcssserver3d's logger does (a line every 0.2 s)");
+  app.add_flag("--monitor-log-every-frame", settings.monitor_log.every_frame,
+               "log every monitor frame (0.04 s) instead of every 0.2 s");
   app.add_flag("--quiet", settings.log.quiet, "log warnings and errors only (the default with --sync)");
   bool verbose = false;
   app.add_flag("--verbose", verbose, "log every event, also with --sync");

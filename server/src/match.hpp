@@ -3,6 +3,7 @@
 // payloads. Everything here runs on the server's one thread.
 #pragma once
 
+#include <array>
 #include <deque>
 #include <map>
 #include <optional>
@@ -24,6 +25,11 @@
 namespace gaitforge::server {
 
 using AgentId = int;
+
+// Who a monitor frame is for: the live monitors share one delta base, the monitor log has its
+// own (PROTOCOL.md §8.5: a log's deltas are relative to its own previous line).
+enum class MonitorChannel : std::uint8_t { live, log };
+inline constexpr int kMonitorChannelCount = 2;
 
 // What an agent frame contained that the caller must know.
 struct FrameEffects {
@@ -62,11 +68,13 @@ class Match {
   // The percept generated at the end of the last step, to be sent now; nullptr if none.
   const std::string* percept(AgentId id) const;
 
-  // Monitor frames (PROTOCOL.md §8). A full frame resets the delta base for every monitor.
-  std::string full_monitor_frame();
-  std::string delta_monitor_frame();
-  // Something structural changed (agent, body, team colours, reqfullstate) since the last full frame.
-  bool needs_full_frame() const { return needs_full_frame_; }
+  // Monitor frames (PROTOCOL.md §8). A full frame resets the channel's delta base (for the live
+  // channel: of every monitor). The log channel collects fouls only once it has been used.
+  std::string full_monitor_frame(MonitorChannel channel = MonitorChannel::live);
+  std::string delta_monitor_frame(MonitorChannel channel = MonitorChannel::live);
+  // Something structural changed (agent, body, team colours, reqfullstate) since the channel's
+  // last full frame.
+  bool needs_full_frame(MonitorChannel channel = MonitorChannel::live) const;
 
   // A monitor asked (killsim) to shut the server down.
   bool kill_requested() const { return kill_requested_; }
@@ -119,7 +127,9 @@ class Match {
   // transforms (the ball, the robots' bodies) brought up to date: false if the shape changed.
   void build_scene();
   bool move_scene();
-  protocol::MonitorGameState monitor_state(bool full);
+  struct ChannelState;
+  ChannelState& channel_state(MonitorChannel channel);
+  protocol::MonitorGameState monitor_state(ChannelState& channel, bool full);
 
   Settings settings_;
   sim::World world_;
@@ -132,7 +142,7 @@ class Match {
   std::deque<protocol::TrainerCommand> trainer_queue_;
   std::int64_t cycle_ = 0;
   bool kill_requested_ = false;
-  bool needs_full_frame_ = true;
+  bool needs_full_frame_ = true;  // a structural change not yet handed to the channels
   std::optional<std::pair<TeamSide, int>> selected_;
 
   // Self-collision freeze per robot slot and joint: game time until which it is frozen, and until
@@ -142,13 +152,12 @@ class Match {
     double thaw_until_s = -1.0;
   };
   std::map<std::pair<int, int>, FreezeState> freezes_;
-  std::vector<protocol::Foul> new_fouls_;
+  std::vector<protocol::Foul> new_fouls_;  // not yet handed to the channels
   int foul_count_ = 0;
 
-  // Monitor bookkeeping: items are sent when they change.
+  // Monitor bookkeeping per channel: items are sent when they change.
   std::vector<protocol::SceneNode> static_nodes_;
   std::vector<protocol::SceneNode> scene_;  // the scene as last written
-  DeltaEncoder delta_;
   struct SentState {
     bool team_left = false;
     bool team_right = false;
@@ -156,7 +165,17 @@ class Match {
     int score_left = -1;
     int score_right = -1;
     int play_mode = -1;
-  } sent_;
+  };
+  struct ChannelState {
+    bool used = false;  // an unused channel collects no fouls
+    bool needs_full = true;
+    DeltaEncoder delta;
+    SentState sent;
+    std::vector<protocol::Foul> fouls;  // since the channel's last frame
+  };
+  // Hands the structural changes and fouls since the last call to every channel in use.
+  void distribute_monitor_events();
+  std::array<ChannelState, kMonitorChannelCount> channels_;
 };
 
 }  // namespace gaitforge::server

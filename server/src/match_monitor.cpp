@@ -33,7 +33,30 @@ bool Match::move_scene() {
   return true;
 }
 
-protocol::MonitorGameState Match::monitor_state(bool full) {
+Match::ChannelState& Match::channel_state(MonitorChannel channel) {
+  ChannelState& state = channels_[static_cast<std::size_t>(channel)];
+  state.used = true;
+  return state;
+}
+
+void Match::distribute_monitor_events() {
+  // The log records from the first cycle; live monitors from the first frame sent to one.
+  channels_[static_cast<std::size_t>(MonitorChannel::log)].used |= !settings_.monitor_log.path.empty();
+  for (ChannelState& channel : channels_) {
+    if (!channel.used) continue;
+    if (needs_full_frame_) channel.needs_full = true;
+    channel.fouls.insert(channel.fouls.end(), new_fouls_.begin(), new_fouls_.end());
+  }
+  needs_full_frame_ = false;
+  new_fouls_.clear();
+}
+
+bool Match::needs_full_frame(MonitorChannel channel) const {
+  return needs_full_frame_ || channels_[static_cast<std::size_t>(channel)].needs_full;
+}
+
+protocol::MonitorGameState Match::monitor_state(ChannelState& channel, bool full) {
+  SentState& sent = channel.sent;
   protocol::MonitorGameState state;
   if (full) {
     const FieldSettings& f = settings_.field;
@@ -56,52 +79,56 @@ protocol::MonitorGameState Match::monitor_state(bool full) {
                         {"PassModeMinOppBallDist", r.pass_mode_min_opp_ball_dist_m},
                         {"PassModeDuration", r.pass_mode_duration_s}};
     for (int i = 0; i < kPlayModeCount; ++i) state.play_modes.emplace_back(play_mode_name(static_cast<PlayMode>(i)));
-    sent_ = SentState{};
+    sent = SentState{};
   }
   state.time_s = game_.game_time_s();
-  if (!sent_.team_left && !roster_.team_name(TeamSide::left).empty()) {
+  if (!sent.team_left && !roster_.team_name(TeamSide::left).empty()) {
     state.team_left = roster_.team_name(TeamSide::left);
-    sent_.team_left = true;
+    sent.team_left = true;
   }
-  if (!sent_.team_right && !roster_.team_name(TeamSide::right).empty()) {
+  if (!sent.team_right && !roster_.team_name(TeamSide::right).empty()) {
     state.team_right = roster_.team_name(TeamSide::right);
-    sent_.team_right = true;
+    sent.team_right = true;
   }
-  auto changed = [](int& sent, int now, std::optional<int>& item) {
-    if (sent != now) item = now;
-    sent = now;
+  auto changed = [](int& last, int now, std::optional<int>& item) {
+    if (last != now) item = now;
+    last = now;
   };
-  changed(sent_.half, game_.half(), state.half);
-  changed(sent_.score_left, game_.score_left(), state.score_left);
-  changed(sent_.score_right, game_.score_right(), state.score_right);
-  changed(sent_.play_mode, play_mode_index(game_.play_mode()), state.play_mode);
-  state.fouls = std::move(new_fouls_);
-  new_fouls_.clear();
+  changed(sent.half, game_.half(), state.half);
+  changed(sent.score_left, game_.score_left(), state.score_left);
+  changed(sent.score_right, game_.score_right(), state.score_right);
+  changed(sent.play_mode, play_mode_index(game_.play_mode()), state.play_mode);
+  state.fouls = std::move(channel.fouls);
+  channel.fouls.clear();
   state.pass_mode_score_wait_left_s = game_.pass_mode_score_wait_s(TeamSide::left);
   state.pass_mode_score_wait_right_s = game_.pass_mode_score_wait_s(TeamSide::right);
   return state;
 }
 
-std::string Match::full_monitor_frame() {
+std::string Match::full_monitor_frame(MonitorChannel which) {
+  ChannelState& channel = channel_state(which);
+  distribute_monitor_events();
   protocol::MonitorFrame frame;
-  frame.state = monitor_state(true);
+  frame.state = monitor_state(channel, true);
   frame.kind = protocol::MonitorFrameKind::full;
   build_scene();
   frame.nodes = scene_;
-  delta_.reset(frame.nodes);
-  needs_full_frame_ = false;
+  channel.delta.reset(frame.nodes);
+  channel.needs_full = false;
   std::string out;
   protocol::write_monitor_frame(frame, out);
   return out;
 }
 
-std::string Match::delta_monitor_frame() {
+std::string Match::delta_monitor_frame(MonitorChannel which) {
+  ChannelState& channel = channel_state(which);
+  distribute_monitor_events();
   protocol::MonitorFrame frame;
-  frame.state = monitor_state(false);
+  frame.state = monitor_state(channel, false);
   frame.kind = protocol::MonitorFrameKind::delta;
   // Between full frames only transforms move (anything else sets needs_full_frame_).
   if (!move_scene()) build_scene();
-  frame.nodes = delta_.delta(scene_);
+  frame.nodes = channel.delta.delta(scene_);
   std::string out;
   protocol::write_monitor_frame(frame, out);
   return out;

@@ -13,6 +13,7 @@
 
 #include "connection.hpp"
 #include "match.hpp"
+#include "monitor_log_writer.hpp"
 
 namespace gaitforge::server {
 
@@ -74,6 +75,7 @@ struct Server::Impl {
   void send_monitor_frames();
   void broadcast_full_frame();
   void send_monitor_frame(MonitorClient& monitor, const std::string& frame);
+  void write_monitor_log();
   void cycle();
   int run(bool handle_signals);
 
@@ -82,6 +84,8 @@ struct Server::Impl {
   tcp::acceptor agent_acceptor{io};
   tcp::acceptor monitor_acceptor{io};
   Match match;
+  std::unique_ptr<MonitorLogWriter> monitor_log;  // null: no --monitor-log
+  bool monitor_log_failed = false;
   std::map<AgentId, AgentClient> agents;
   std::vector<MonitorClient> monitors;
   std::vector<std::shared_ptr<Connection>> new_monitors;
@@ -277,10 +281,22 @@ void Server::Impl::send_monitor_frames() {
   }
 }
 
+void Server::Impl::write_monitor_log() {
+  if (!monitor_log || monitor_log_failed || !monitor_log->due(match.cycle())) return;
+  const bool full = match.needs_full_frame(MonitorChannel::log) || monitor_log->full_due(match.time_s());
+  const std::string frame =
+      full ? match.full_monitor_frame(MonitorChannel::log) : match.delta_monitor_frame(MonitorChannel::log);
+  if (!monitor_log->write(frame, full, match.time_s())) {
+    spdlog::error("--monitor-log {}: write failed, no more lines are logged", settings.monitor_log.path);
+    monitor_log_failed = true;
+  }
+}
+
 void Server::Impl::cycle() {
   send_percepts();
   match.step();
   ++stats.cycles;
+  write_monitor_log();
   if (match.cycle() % std::max(1, settings.timing.monitor_interval_cycles) == 0) send_monitor_frames();
   if (match.kill_requested()) stopping = true;
   if (settings.timing.max_time_s > 0 && match.time_s() >= settings.timing.max_time_s - 1e-9) {
@@ -348,6 +364,11 @@ std::variant<std::unique_ptr<Server>, std::string> Server::create(const Settings
   };
   if (auto message = open(impl->agent_acceptor, settings.network.agent_port, "agent")) return *message;
   if (auto message = open(impl->monitor_acceptor, settings.network.monitor_port, "monitor")) return *message;
+  if (!settings.monitor_log.path.empty()) {
+    auto writer = MonitorLogWriter::open(settings.monitor_log, settings.timing.monitor_interval_cycles);
+    if (auto* message = std::get_if<std::string>(&writer)) return *message;
+    impl->monitor_log = std::move(std::get<std::unique_ptr<MonitorLogWriter>>(writer));
+  }
   return std::unique_ptr<Server>(new Server(std::move(impl)));
 }
 

@@ -54,6 +54,13 @@ TEST_F(ga_trial, RunsTheAgentAgainstTheServersPortsAndLeavesTheFitness) {
                                   (dir_.path() / "trace.csv").string() + " --seed 7\n");
 }
 
+TEST_F(ga_trial, MonitorLogIsPassedToTheServer) {
+  const std::string log = (dir_.path() / "trial.monitor.log").string();
+  const ProgramRun run = trial({"--monitor-log", log});
+  ASSERT_TRUE(run.exit.success()) << run.output;
+  EXPECT_EQ(args_of("server"), "--sync --agent-port 0 --server-port 0 --no-referee --seed 7 --quiet --monitor-log " + log + "\n");
+}
+
 TEST_F(ga_trial, AServerIgnoringSigtermIsKilled) {
   modes("stubborn", "normal");
   const ProgramRun run = trial();

@@ -9,6 +9,7 @@ gaitforge_add_test(protocol_tests
     effector_test.cpp
     trainer_test.cpp
     monitor_test.cpp
+    monitor_log_test.cpp
     fixtures_test.cpp
     bad_frames_test.cpp
   LIBS gaitforge_protocol

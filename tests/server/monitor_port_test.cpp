@@ -2,12 +2,17 @@
 // (PROTOCOL.md §8).
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <string>
+#include <variant>
+
+#include <unistd.h>
 
 #include <Eigen/Geometry>
 
 #include "gaitforge/protocol/monitor.hpp"
+#include "gaitforge/protocol/monitor_log.hpp"
 #include "gaitforge/protocol/percept.hpp"
 #include "tcp_client.hpp"
 
@@ -280,6 +285,137 @@ TEST(ServerMonitorPort, KillRemovesTheRobotAndKillsimStopsTheServer) {
   EXPECT_LE(late_percepts, 1);
   monitor.client.send_frame("(killsim)");
   EXPECT_TRUE(monitor.client.wait_closed(3000ms));
+}
+
+}  // namespace
+}  // namespace gaitforge::server::testing
+
+namespace gaitforge::server::testing {
+namespace {
+
+std::string temp_log_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()) + ".log")).string();
+}
+
+protocol::MonitorLogReader open_log(const std::string& path) {
+  auto opened = protocol::MonitorLogReader::open(path);
+  if (auto* message = std::get_if<std::string>(&opened)) ADD_FAILURE() << *message;
+  return std::move(std::get<protocol::MonitorLogReader>(opened));
+}
+
+// Live monitor frames of a watched run: the connect frame, then one per second cycle (cycle 2i
+// is frame i). A foul in the run (an illegal defence) must reach the log too.
+struct WatchedRun {
+  explicit WatchedRun(const Settings& settings, int cycles) {
+    RunningServer server(settings);
+    TcpClient monitor(server.monitor_port());
+    auto first = monitor.receive();
+    EXPECT_TRUE(first.has_value());
+    frames.push_back(first.value_or(""));
+    SyncedAgent agent(server.agent_port(), "(init (unum 3)(teamname Reds))");
+    for (int i = 0; i < cycles; ++i) {
+      EXPECT_TRUE(agent.step());
+      if (i == 3) monitor.send_frame("(agent (team Left)(unum 3)(move -14 0 0.4 -90))(playMode PlayOn)");
+      if (i % 2 == 1) {
+        auto frame = monitor.receive();
+        EXPECT_TRUE(frame.has_value());
+        frames.push_back(frame.value_or(""));
+      }
+    }
+  }
+  std::vector<std::string> frames;
+};
+
+std::size_t count_fouls(protocol::MonitorLogReader& log) {
+  std::size_t fouls = 0;
+  for (std::size_t i = 0; i < log.size(); ++i) fouls += log.frame(i)->state.fouls.size();
+  return fouls;
+}
+
+// Logging every frame: until the log's own periodic full frame (3 s) its lines are the live
+// frames byte for byte; after it the scene differs by at most the two streams' delta thresholds.
+TEST(ServerMonitorLog, EveryFrameLogIsTheLiveStreamAndReplaysFrameForFrame) {
+  Settings settings = test_settings();
+  settings.rules.max_players_inside_own_area = 0;
+  settings.monitor_log.path = temp_log_path("every-frame");
+  settings.monitor_log.every_frame = true;
+  const WatchedRun run(settings, 200);
+  protocol::MonitorLogReader log = open_log(settings.monitor_log.path);
+  // Cycles 2, 4, ..., 200 and perhaps the cycle that the last (syn) released before the stop.
+  ASSERT_GE(log.size(), 100u);
+  ASSERT_EQ(run.frames.size(), 101u);
+  // Full lines: the first, the ones of the spawn (body, team colours), then one 3 s (75 lines)
+  // after the last of those.
+  std::vector<std::size_t> fulls;
+  for (std::size_t k = 0; k < 100; ++k) {
+    if (log.lines()[k].kind == protocol::MonitorFrameKind::full) fulls.push_back(k);
+  }
+  ASSERT_GE(fulls.size(), 2u);
+  const std::size_t periodic_full = fulls.back();
+  EXPECT_EQ(periodic_full - fulls[fulls.size() - 2], 75u) << "a full line every 3 s of simulated time";
+  EXPECT_LT(fulls[fulls.size() - 2], 5u);
+  protocol::MonitorScene live;
+  protocol::MonitorScene replayed;
+  ASSERT_TRUE(live.apply(*protocol::parse_monitor_frame(run.frames[0])).ok());
+  for (std::size_t k = 0; k < 100; ++k) {
+    auto line = log.frame(k);
+    ASSERT_TRUE(line.ok());
+    ASSERT_TRUE(replayed.apply(*line).ok());
+    ASSERT_TRUE(live.apply(*protocol::parse_monitor_frame(run.frames[k + 1])).ok());
+    if (k < periodic_full) {
+      std::string bytes;
+      protocol::write_monitor_frame(*line, bytes);
+      ASSERT_EQ(bytes, run.frames[k + 1]) << "line " << k + 1;
+    }
+    ASSERT_EQ(replayed.nodes().size(), live.nodes().size());
+    for (std::size_t n = 0; n < live.nodes().size(); ++n) {
+      for (int c = 12; c < 15; ++c) ASSERT_NEAR(replayed.nodes()[n].world[c], live.nodes()[n].world[c], 0.0101);
+    }
+  }
+  EXPECT_EQ(count_fouls(log), 1u);
+  std::filesystem::remove(settings.monitor_log.path);
+}
+
+// The default log: a line every 0.2 s (every 5th live frame), full first and every 3 s.
+TEST(ServerMonitorLog, DefaultLogHasALineEveryFifthFrameWithFullFramesEvery3Seconds) {
+  Settings settings = test_settings();
+  settings.rules.max_players_inside_own_area = 0;
+  settings.monitor_log.path = temp_log_path("default-step");
+  const WatchedRun run(settings, 400);
+  protocol::MonitorLogReader log = open_log(settings.monitor_log.path);
+  ASSERT_GE(log.size(), 40u);  // cycles 10, 20, ..., 400 (and perhaps 410 before the stop)
+  std::vector<std::size_t> fulls;
+  for (std::size_t k = 0; k < log.size(); ++k) {
+    if (log.lines()[k].kind == protocol::MonitorFrameKind::full) fulls.push_back(k);
+  }
+  EXPECT_EQ(fulls, (std::vector<std::size_t>{0, 15, 30}));
+  // The game clock runs from PlayOn (cycle 4): a line every 0.2 s of it.
+  const double last_s = log.lines()[39].time_s;
+  EXPECT_NEAR(log.lines()[38].time_s, last_s - 0.2, 1e-6);
+  EXPECT_EQ(log.line_at_time(last_s - 1.0 + 1e-6), 35u);
+  protocol::MonitorScene live;
+  protocol::MonitorScene replayed;
+  std::size_t applied = 0;
+  for (std::size_t k = 0; k < 40; ++k) {
+    ASSERT_TRUE(replayed.apply(*log.frame(k)).ok()) << "line " << k + 1;
+    for (const std::size_t frame = 5 * (k + 1); applied <= frame; ++applied) {
+      ASSERT_TRUE(live.apply(*protocol::parse_monitor_frame(run.frames[applied])).ok());
+    }
+    ASSERT_EQ(replayed.nodes().size(), live.nodes().size());
+    for (std::size_t n = 0; n < live.nodes().size(); ++n) {
+      for (int c = 12; c < 15; ++c) ASSERT_NEAR(replayed.nodes()[n].world[c], live.nodes()[n].world[c], 0.0101) << "line " << k + 1;
+    }
+  }
+  EXPECT_EQ(count_fouls(log), 1u);
+  std::filesystem::remove(settings.monitor_log.path);
+}
+
+TEST(ServerMonitorLog, AnUnwritableLogFileIsAnErrorNamingIt) {
+  Settings settings = test_settings();
+  settings.monitor_log.path = "/nonexistent-dir/game.log";
+  auto created = Server::create(settings);
+  ASSERT_TRUE(std::holds_alternative<std::string>(created));
+  EXPECT_NE(std::get<std::string>(created).find("/nonexistent-dir/game.log"), std::string::npos);
 }
 
 }  // namespace

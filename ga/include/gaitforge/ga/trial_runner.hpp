@@ -14,6 +14,7 @@ struct TrialRequest {
   std::filesystem::path params;
   std::filesystem::path fitness_out;
   std::filesystem::path trace_out;  // empty: no trace
+  std::filesystem::path monitor_log;  // empty: none; else the server's --monitor-log
   std::uint64_t seed = 1;
   std::filesystem::path server;     // gaitforge-server
   std::filesystem::path agent;      // gaitforge-agent

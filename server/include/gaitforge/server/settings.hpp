@@ -110,6 +110,17 @@ struct LogSettings {
   bool quiet = false;
 };
 
+// A record of the monitor stream in rcssserver3d 0.7.3's log format (PROTOCOL.md §8.5): one
+// frame per line every `step_cycles` (0.2 s), a full frame first, after every structural change
+// and when `full_interval_s` of simulated time has passed; deltas relative to the log's own
+// previous line.
+struct MonitorLogSettings {
+  std::string path;  // empty: no log
+  bool every_frame = false;  // one line per monitor frame (every monitor_interval_cycles) instead
+  int step_cycles = 10;
+  double full_interval_s = 3.0;
+};
+
 struct Settings {
   NetworkSettings network;
   TimingSettings timing;
@@ -118,6 +129,7 @@ struct Settings {
   FieldSettings field;
   RuleSettings rules;
   LogSettings log;
+  MonitorLogSettings monitor_log;
   std::uint64_t seed = 0;
 };
 
