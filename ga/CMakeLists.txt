@@ -16,6 +16,7 @@ add_library(gaitforge_ga
   src/paper_ga.cpp
   src/params_file.cpp
   src/process.cpp
+  src/program_copies.cpp
   src/progress.cpp
   src/results.cpp
   src/rng.cpp

@@ -10,11 +10,13 @@
 #include <fmt/format.h>
 
 #include "gaitforge/ga/algorithm_factory.hpp"
+#include "gaitforge/ga/command_template.hpp"
 #include "gaitforge/ga/config.hpp"
 #include "gaitforge/ga/coordinator.hpp"
 #include "gaitforge/ga/executor_factory.hpp"
 #include "gaitforge/ga/operators.hpp"
 #include "gaitforge/ga/params_file.hpp"
+#include "gaitforge/ga/program_copies.hpp"
 #include "gaitforge/ga/stop_signal.hpp"
 #include "gaitforge/paths/installed_files.hpp"
 
@@ -80,7 +82,6 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (options.resume.empty() && options.config.empty()) return fail("give --config FILE --out RUN_DIR, or --resume RUN_DIR");
   if (!options.config.empty()) options.config = gaitforge::paths::find_data_file(options.config).string();
-  const std::filesystem::path bindir = gaitforge::paths::own_executable_dir();
 
   const bool resuming = !options.resume.empty();
   // Absolute, because every evaluation runs inside its own folder.
@@ -126,6 +127,15 @@ int main(int argc, char** argv) {
   install_stop_handlers();
   Progress progress(stdout, ::isatty(STDOUT_FILENO) != 0, cfg.stop.generations);
   const ExecutorChoice choice{options.executor, workers};
+  // Evaluations run the copies taken here, so rebuilding the originals mid-run breaks none;
+  // a command without {bindir} on the local executor runs none of them and needs no copies.
+  std::filesystem::path bindir = gaitforge::paths::own_executable_dir();
+  if (uses_placeholder(cfg.evaluation.command, "bindir") || choice.name == "slurm") {
+    auto copies = copy_programs(bindir, folder.programs());
+    if (!copies) return fail(copies.error().message);
+    bindir = copies->bindir;
+    progress.message(copies->description);
+  }
   auto executor = make_executor(choice, cfg, folder, bindir, stop_requested,
                                 [&progress](const std::string& line) { progress.message(line); });
   if (!executor) return fail(executor.error().message);

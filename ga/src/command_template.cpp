@@ -49,6 +49,14 @@ Status check_template_argument(std::string_view argument) {
   return scan(argument, [](std::string_view) {}, [](std::string_view) {});
 }
 
+bool uses_placeholder(const std::vector<std::string>& command, std::string_view name) {
+  bool used = false;
+  for (const std::string& argument : command) {
+    (void)scan(argument, [](std::string_view) {}, [&](std::string_view placeholder) { used = used || placeholder == name; });
+  }
+  return used;
+}
+
 std::vector<std::string> expand_command(const std::vector<std::string>& command, const CommandPlaceholders& values) {
   std::vector<std::string> argv;
   for (const std::string& argument : command) {

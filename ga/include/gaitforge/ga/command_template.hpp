@@ -1,5 +1,5 @@
 // The evaluation command: an argv whose strings may hold {params} {fitness} {trace} {seed}
-// {workdir} and {bindir} (the folder of the running program).
+// {workdir} and {bindir} (the run's copies of the programs beside gaitforge-evolve).
 #pragma once
 
 #include <filesystem>
@@ -22,6 +22,8 @@ struct CommandPlaceholders {
 
 // Error if `argument` holds an unknown or unclosed placeholder.
 Status check_template_argument(std::string_view argument);
+// True if an argument of `command` holds {`name`}.
+bool uses_placeholder(const std::vector<std::string>& command, std::string_view name);
 std::vector<std::string> expand_command(const std::vector<std::string>& command, const CommandPlaceholders& values);
 
 }  // namespace gaitforge::ga
