@@ -299,11 +299,14 @@ void Match::remove_body(Agent& agent) {
   needs_full_frame_ = true;
 }
 
-void Match::trainer_frame(std::string_view frame) {
+void Match::trainer_frame(std::string_view frame, WarnedKinds* warned) {
   const protocol::TrainerCommands parsed = protocol::parse_trainer_commands(frame);
   for (const auto& warning : parsed.warnings) {
-    spdlog::warn("trainer command ignored: {} at byte {}: {}", warning.reason, warning.offset,
-                 frame.substr(std::min<std::size_t>(warning.offset, frame.size()), kQuotedCommandBytes));
+    const std::string_view command = frame.substr(std::min<std::size_t>(warning.offset, frame.size()));
+    const std::string_view name = command.substr(0, command.find_first_of(" ()", 1));
+    if (warned != nullptr && !warned->insert(fmt::format("{} {}", warning.reason, name)).second) continue;
+    spdlog::warn("trainer command ignored: {} at byte {}: {}{}", warning.reason, warning.offset,
+                 command.substr(0, kQuotedCommandBytes), warned != nullptr ? " (further ones not logged)" : "");
   }
   for (const auto& command : parsed.commands) {
     // killsim needs no cycle: an idle sync-mode server must obey it too.

@@ -31,6 +31,9 @@ using AgentId = int;
 enum class MonitorChannel : std::uint8_t { live, log };
 inline constexpr int kMonitorChannelCount = 2;
 
+// The kinds of ignored input already logged for one client: each kind is logged once.
+using WarnedKinds = std::set<std::string, std::less<>>;
+
 // What an agent frame contained that the caller must know.
 struct FrameEffects {
   bool syn = false;
@@ -52,7 +55,9 @@ class Match {
   FrameEffects agent_frame(AgentId id, std::string_view frame);
 
   // A trainer frame from a monitor: its commands run at the start of the next step, in order.
-  void trainer_frame(std::string_view frame);
+  // An ignored command is logged once per kind and client when `warned` is that client's set
+  // (a tool that sends it every cycle fills no log), every time without one.
+  void trainer_frame(std::string_view frame, WarnedKinds* warned = nullptr);
 
   // In sync mode the server runs no cycle while this is false: no agent has a body or a
   // pending scene (and no robot waits for removal).
@@ -103,7 +108,7 @@ class Match {
     std::vector<protocol::Hear> heard;
     std::string percept;
     bool percept_ready = false;
-    std::set<std::string, std::less<>> warned;  // warnings already logged for this agent
+    WarnedKinds warned;  // warnings already logged for this agent
   };
 
   Agent* find(AgentId id);

@@ -56,6 +56,7 @@ struct Server::Impl {
     std::shared_ptr<Connection> connection;
     // It missed a frame: no delta fits its tree any more; a full frame once its queue is empty.
     bool needs_full = false;
+    WarnedKinds warned;  // ignored trainer commands already logged for it
   };
 
   explicit Impl(const Settings& s) : settings(s), match(s) {}
@@ -153,7 +154,7 @@ void Server::Impl::drain_agent(AgentClient& client) {
 void Server::Impl::drain_monitors(bool read_now) {
   for (auto& monitor : monitors) {
     if (read_now) monitor.connection->read_available();
-    while (monitor.connection->has_frame()) match.trainer_frame(monitor.connection->take_frame());
+    while (monitor.connection->has_frame()) match.trainer_frame(monitor.connection->take_frame(), &monitor.warned);
   }
 }
 

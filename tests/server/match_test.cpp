@@ -256,14 +256,16 @@ TEST(ServerMatch, AgentActsOnlyOnAPlayerNamedByTeamAndNumberAsUpstream) {
   EXPECT_NEAR(torso_xy().second, 3.0, 0.01);
 }
 
-TEST(ServerMatch, Rcssmonitor3dsInitIsIgnoredWithoutAWarningAnUnknownCommandWithOne) {
+TEST(ServerMatch, Rcssmonitor3dsInitIsIgnoredWithoutAWarningAnUnknownCommandWithOneOncePerClient) {
   Fixture f;
   auto sink = std::make_shared<spdlog::sinks::ringbuffer_sink_mt>(16);
   sink->set_pattern("%l %v");
   const auto previous = spdlog::default_logger();
   spdlog::set_default_logger(std::make_shared<spdlog::logger>("capture", sink));
-  f.match.trainer_frame("(init)");
-  f.match.trainer_frame("(cheat 1)");
+  WarnedKinds warned;
+  f.match.trainer_frame("(init)", &warned);
+  f.match.trainer_frame("(cheat 1)", &warned);
+  f.match.trainer_frame("(cheat 2)(init)", &warned);  // the same kind again: not logged again
   f.match.step();
   spdlog::set_default_logger(previous);
   std::vector<std::string> warnings;
