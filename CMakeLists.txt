@@ -58,6 +58,7 @@ add_subdirectory(sim)
 add_subdirectory(server)
 add_subdirectory(agent)
 add_subdirectory(ga)
+add_subdirectory(view)
 add_subdirectory(tests)
 
 # The programs install from their folders; the files they read and the scripts over their output

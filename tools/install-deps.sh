@@ -10,7 +10,8 @@ packages=(
   libode-dev libeigen3-dev libboost-dev
   libcli11-dev libtomlplusplus-dev libspdlog-dev libfmt-dev libpagmo-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-matplotlib
+  python3 python3-matplotlib python3-pil
+  libjs-three chromium            # gaitforge-view serves three.js; its browser test runs headless chromium
   slurm-wlm munge                 # the Slurm executor's tests start a one-node cluster
   linux-perf strace               # tools/bench-trial.sh
 )

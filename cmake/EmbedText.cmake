@@ -1,0 +1,21 @@
+# cmake -DOUTPUT=<header> -DNAMESPACE=<ns> -DINPUTS="<name>=<file>|..." -P EmbedText.cmake
+# Writes a header with one `inline constexpr std::string_view <name>` per text file, so that a
+# program serves its page without files beside it.
+set(text "// Generated from the files named below by cmake/EmbedText.cmake; do not edit.\n#pragma once\n\n#include <string_view>\n\nnamespace ${NAMESPACE} {\n")
+string(REPLACE "|" ";" INPUTS "${INPUTS}")
+foreach(entry ${INPUTS})
+  string(REPLACE "=" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 file)
+  file(READ "${file}" content)
+  string(FIND "${content}" ")gaitforge_embed\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${file} contains the raw-string delimiter")
+  endif()
+  get_filename_component(base "${file}" NAME)
+  string(APPEND text "\n// ${base}\ninline constexpr std::string_view ${name} = R\"gaitforge_embed(${content})gaitforge_embed\";\n")
+endforeach()
+string(APPEND text "\n}  // namespace ${NAMESPACE}\n")
+file(WRITE "${OUTPUT}.tmp" "${text}")
+file(COPY_FILE "${OUTPUT}.tmp" "${OUTPUT}" ONLY_IF_DIFFERENT)
+file(REMOVE "${OUTPUT}.tmp")
