@@ -51,6 +51,7 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 
 enable_testing()
 
+add_subdirectory(error)
 add_subdirectory(paths)
 add_subdirectory(nao)
 add_subdirectory(protocol)

@@ -17,7 +17,7 @@ add_library(gaitforge_agent
 )
 target_include_directories(gaitforge_agent PUBLIC include)
 target_link_libraries(gaitforge_agent
-  PUBLIC gaitforge_nao gaitforge_protocol Eigen3::Eigen Boost::boost
+  PUBLIC gaitforge_error gaitforge_nao gaitforge_protocol Eigen3::Eigen Boost::boost
   PRIVATE tomlplusplus::tomlplusplus fmt::fmt spdlog::spdlog Threads::Threads)
 
 add_executable(gaitforge-agent src/main.cpp)

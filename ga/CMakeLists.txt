@@ -27,7 +27,7 @@ add_library(gaitforge_ga
   src/stop_signal.cpp
   src/trial_runner.cpp)
 target_include_directories(gaitforge_ga PUBLIC include)
-target_link_libraries(gaitforge_ga PUBLIC tomlplusplus::tomlplusplus PRIVATE fmt::fmt Pagmo::pagmo)
+target_link_libraries(gaitforge_ga PUBLIC gaitforge_error tomlplusplus::tomlplusplus PRIVATE fmt::fmt Pagmo::pagmo)
 
 add_executable(gaitforge-evolve app/evolve_main.cpp)
 target_link_libraries(gaitforge-evolve PRIVATE gaitforge_ga gaitforge_paths CLI11::CLI11 fmt::fmt)

@@ -17,6 +17,7 @@ add_library(gaitforge_protocol
   src/roboviz_rules.cpp
 )
 target_include_directories(gaitforge_protocol PUBLIC include)
+target_link_libraries(gaitforge_protocol PUBLIC gaitforge_error)
 
 if(GAITFORGE_FUZZ)
   # Coverage feedback and sanitizers inside the library the fuzz targets exercise.

@@ -20,7 +20,7 @@ add_library(gaitforge_server STATIC
 target_include_directories(gaitforge_server PUBLIC include)
 target_compile_definitions(gaitforge_server PRIVATE GAITFORGE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(gaitforge_server
-  PUBLIC gaitforge_protocol gaitforge_sim gaitforge_nao Eigen3::Eigen Boost::boost spdlog::spdlog fmt::fmt
+  PUBLIC gaitforge_error gaitforge_protocol gaitforge_sim gaitforge_nao Eigen3::Eigen Boost::boost spdlog::spdlog fmt::fmt
          Threads::Threads
   PRIVATE CLI11::CLI11 tomlplusplus::tomlplusplus gaitforge_paths)
 

@@ -34,7 +34,7 @@ class FramedSocket {
   FramedSocket(asio::io_context& io, std::string name, const StopSignal* stop)
       : socket_(io), name_(std::move(name)), stop_(stop) {}
 
-  Result<bool> connect(asio::io_context& io, const std::string& host, int port, double timeout_s) {
+  Status connect(asio::io_context& io, const std::string& host, int port, double timeout_s) {
     boost::system::error_code error;
     tcp::resolver resolver(io);
     const auto endpoints = resolver.resolve(host, std::to_string(port), error);
@@ -51,12 +51,12 @@ class FramedSocket {
     if (error) return Error{fmt::format("cannot connect to the {} at {}:{}: {}", name_, host, port, error.message())};
     socket_.set_option(tcp::no_delay(true), error);
     start_reading();
-    return true;
+    return success();
   }
 
   // Waits until the frame is sent: at most `timeout_s`, and not past a signal.
-  Result<bool> send(asio::io_context& io, std::string_view payload, double timeout_s) {
-    if (payload.empty()) return true;
+  Status send(asio::io_context& io, std::string_view payload, double timeout_s) {
+    if (payload.empty()) return success();
     out_.clear();
     protocol::append_frame(payload, out_);
     boost::system::error_code error;
@@ -70,7 +70,7 @@ class FramedSocket {
       return Error{fmt::format("sending to the {} did not finish in {} s: the server does not read", name_, timeout_s)};
     }
     if (error) return Error{fmt::format("sending to the {} failed: {}", name_, error.message())};
-    return true;
+    return success();
   }
 
   protocol::FrameDecoder& decoder() { return decoder_; }
@@ -122,9 +122,9 @@ class FramedSocket {
   std::string close_reason_;
 };
 
-Result<bool> frame_error(FramedSocket& socket) {
+Status frame_error(FramedSocket& socket) {
   return Error{fmt::format("bad frame from the {}: {} at stream byte {}", socket.name(),
-                           socket.decoder().error().reason, socket.decoder().error().offset)};
+                           socket.decoder().error().message(), *socket.decoder().error().offset())};
 }
 
 class Session {
@@ -147,41 +147,41 @@ class Session {
     io_.poll();
   }
 
-  Result<bool> run() {
-    Result<bool> connected = agent_.connect(io_, address_.host, address_.agent_port, timeouts_.connect_s);
+  Status run() {
+    Status connected = agent_.connect(io_, address_.host, address_.agent_port, timeouts_.connect_s);
     if (!connected.ok()) return connected;
     if (address_.monitor_port) {
       connected = monitor_.connect(io_, address_.host, *address_.monitor_port, timeouts_.connect_s);
       if (!connected.ok()) return connected;
       has_monitor_ = true;
     }
-    Result<bool> sent = agent_.send(io_, trial_.opening_frame(), timeouts_.percept_s);
+    Status sent = agent_.send(io_, trial_.opening_frame(), timeouts_.percept_s);
     if (!sent.ok()) return sent;
     return loop();
   }
 
  private:
-  Result<bool> loop() {
+  Status loop() {
     Clock::time_point deadline = Clock::now() + to_ms(timeouts_.percept_s);
     while (!trial_.done()) {
       if (stop_ != nullptr && stop_->received() != 0) {
         return stopped_by(stop_->received(), fmt::format("in phase {} after {} percepts", to_string(trial_.phase()),
                                                           trial_.percepts()));
       }
-      Result<bool> monitored = drain_monitor();
+      Status monitored = drain_monitor();
       if (!monitored.ok()) return monitored;
       if (std::optional<std::string_view> frame = agent_.decoder().next()) {
-        Result<CycleOutput> output = trial_.on_percept(*frame);
+        Expected<CycleOutput> output = trial_.on_percept(*frame);
         if (!output.ok()) return output.error();
         if (trial_.phase() != logged_phase_) {
           logged_phase_ = trial_.phase();
           spdlog::debug("percept {}: phase {}", trial_.percepts(), to_string(logged_phase_));
         }
         for (const std::string& trainer : output->trainer_frames) {
-          Result<bool> sent = monitor_.send(io_, trainer, timeouts_.percept_s);
+          Status sent = monitor_.send(io_, trainer, timeouts_.percept_s);
           if (!sent.ok()) return sent;
         }
-        Result<bool> sent = agent_.send(io_, output->agent_frame, timeouts_.percept_s);
+        Status sent = agent_.send(io_, output->agent_frame, timeouts_.percept_s);
         if (!sent.ok()) return sent;
         deadline = Clock::now() + to_ms(timeouts_.percept_s);
         continue;
@@ -203,16 +203,16 @@ class Session {
       if (io_.stopped()) io_.restart();
       io_.run_one_for(deadline - now);
     }
-    return true;
+    return success();
   }
 
-  Result<bool> drain_monitor() {
-    if (!has_monitor_) return true;
+  Status drain_monitor() {
+    if (!has_monitor_) return success();
     bool ask_for_full_state = false;
     while (std::optional<std::string_view> frame = monitor_.decoder().next()) {
-      Result<bool> applied = trial_.on_monitor_frame(*frame);
+      Status applied = trial_.on_monitor_frame(*frame);
       if (!applied.ok()) {
-        if (++bad_monitor_frames_ <= 3) spdlog::warn("{}", applied.error().message);
+        if (++bad_monitor_frames_ <= 3) spdlog::warn("{}", applied.error().message());
         ask_for_full_state = true;
       }
     }
@@ -220,11 +220,11 @@ class Session {
       // A delta that does not fit the scene copy: a full state puts it right again.
       std::string request;
       protocol::write_trainer_command(protocol::RequestFullState{}, request);
-      Result<bool> sent = monitor_.send(io_, request, timeouts_.percept_s);
+      Status sent = monitor_.send(io_, request, timeouts_.percept_s);
       if (!sent.ok()) return sent;
     }
     if (monitor_.decoder().failed()) return frame_error(monitor_);
-    return true;
+    return success();
   }
 
   Trial& trial_;
@@ -241,7 +241,7 @@ class Session {
 
 }  // namespace
 
-Result<bool> run_trial(Trial& trial, const ServerAddress& address, const LinkTimeouts& timeouts, StopSignal* stop) {
+Status run_trial(Trial& trial, const ServerAddress& address, const LinkTimeouts& timeouts, StopSignal* stop) {
   if (stop != nullptr) {
     Session session(trial, address, timeouts, stop->io(), stop);
     return session.run();

@@ -70,7 +70,7 @@ double paper_fitness(double d_ball_m, double theta_rad_s, bool fell, double fall
   return d_ball_m + theta_rad_s + (fell ? fall_penalty : 0.0);
 }
 
-Result<bool> write_fitness_file(const std::filesystem::path& path, const TrialOutcome& outcome) {
+Status write_fitness_file(const std::filesystem::path& path, const TrialOutcome& outcome) {
   std::filesystem::path temporary = path;
   temporary += fmt::format(".tmp{}", static_cast<long>(::getpid()));
   {
@@ -104,7 +104,7 @@ Result<bool> write_fitness_file(const std::filesystem::path& path, const TrialOu
     std::filesystem::remove(temporary, error);
     return Error{fmt::format("{}: cannot rename the fitness file into place: {}", path.string(), error.message())};
   }
-  return true;
+  return success();
 }
 
 }  // namespace gaitforge::agent

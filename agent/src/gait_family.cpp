@@ -129,7 +129,7 @@ std::size_t gene_index(const GaitFamily& family, std::string_view name) {
   return static_cast<std::size_t>(std::find(family.genes.begin(), family.genes.end(), name) - family.genes.begin());
 }
 
-Result<GaitFamily> parse_gait_family(std::string_view text, std::string_view source_name) {
+Expected<GaitFamily> parse_gait_family(std::string_view text, std::string_view source_name) {
   try {
     const toml::table root = toml::parse(text, source_name);
     return read_family(Reader(source_name), root);
@@ -140,7 +140,7 @@ Result<GaitFamily> parse_gait_family(std::string_view text, std::string_view sou
   }
 }
 
-Result<GaitFamily> load_gait_family(const std::filesystem::path& path) {
+Expected<GaitFamily> load_gait_family(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{fmt::format("{}: cannot open the gait family file", path.string())};
   std::ostringstream text;
@@ -148,7 +148,7 @@ Result<GaitFamily> load_gait_family(const std::filesystem::path& path) {
   return parse_gait_family(text.str(), path.string());
 }
 
-Result<FourierGait> decode(const GaitFamily& family, std::span<const double> genes) {
+Expected<FourierGait> decode(const GaitFamily& family, std::span<const double> genes) {
   if (genes.size() != family.genes.size()) {
     return Error{fmt::format("family {}: {} genes given, the family has {}", family.name, genes.size(), family.genes.size())};
   }

@@ -102,8 +102,8 @@ GaitFamily read_family_key(const Reader& reader, const toml::node& node, const s
   if (!path) reader.fail(&node, "family", "expected a path (string)");
   std::filesystem::path file(*path);
   if (file.is_relative()) file = base_dir / file;
-  Result<GaitFamily> family = load_gait_family(file);
-  if (!family.ok()) reader.fail(&node, "family", family.error().message);
+  Expected<GaitFamily> family = load_gait_family(file);
+  if (!family.ok()) reader.fail(&node, "family", family.error().message());
   return std::move(*family);
 }
 
@@ -126,8 +126,8 @@ GaitFile read_file(const Reader& reader, const toml::table& root, const std::fil
       const std::string& name = family.genes[family.period_s.gene];
       reader.fail(gene_table.get(name), fmt::format("genes.{}", name), "the period must be > 0 s");
     }
-    Result<FourierGait> decoded = decode(family, values);
-    if (!decoded.ok()) reader.fail(genes, "genes", decoded.error().message);
+    Expected<FourierGait> decoded = decode(family, values);
+    if (!decoded.ok()) reader.fail(genes, "genes", decoded.error().message());
     file.gait = std::move(*decoded);
   } else {
     const MotionTemplate motion = read_motion_template(reader, reader.table_of(*gait, "gait"), "gait", {});
@@ -143,7 +143,7 @@ GaitFile read_file(const Reader& reader, const toml::table& root, const std::fil
 
 }  // namespace
 
-Result<GaitFile> parse_gait_file(std::string_view text, std::string_view source_name,
+Expected<GaitFile> parse_gait_file(std::string_view text, std::string_view source_name,
                                  const std::filesystem::path& base_dir) {
   try {
     const toml::table root = toml::parse(text, source_name);
@@ -155,7 +155,7 @@ Result<GaitFile> parse_gait_file(std::string_view text, std::string_view source_
   }
 }
 
-Result<GaitFile> load_gait_file(const std::filesystem::path& path) {
+Expected<GaitFile> load_gait_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{fmt::format("{}: cannot open the gait file", path.string())};
   std::ostringstream text;

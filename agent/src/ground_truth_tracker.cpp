@@ -19,18 +19,18 @@ Eigen::Matrix3d rotation_of(const protocol::Matrix4& m) {
 
 }  // namespace
 
-Result<bool> GroundTruthTracker::apply(std::string_view frame) {
-  const protocol::Status parsed = protocol::parse_monitor_frame(frame, frame_, {protocol::NumberMode::lenient, {}});
+Status GroundTruthTracker::apply(std::string_view frame) {
+  const Status parsed = protocol::parse_monitor_frame(frame, frame_, {protocol::NumberMode::lenient, {}});
   if (!parsed.ok()) {
-    return Error{fmt::format("monitor frame {}: {} at byte {}", frames_ + 1, parsed.error().reason, parsed.error().offset)};
+    return Error{fmt::format("monitor frame {}: {} at byte {}", frames_ + 1, parsed.error().message(), *parsed.error().offset())};
   }
-  const protocol::Status status = scene_.apply(frame_);
+  const Status status = scene_.apply(frame_);
   ++frames_;
   if (!status.ok()) {
-    return Error{fmt::format("monitor frame {}: {} at node {}", frames_, status.error().reason, status.error().offset)};
+    return Error{fmt::format("monitor frame {}: {} at node {}", frames_, status.error().message(), *status.error().offset())};
   }
   if (frame_.kind == protocol::MonitorFrameKind::full) places_.reset();
-  return true;
+  return success();
 }
 
 const GroundTruthTracker::Places& GroundTruthTracker::places(protocol::FieldSide side, int unum) {

@@ -22,8 +22,10 @@
 namespace {
 
 using namespace gaitforge::agent;
+using gaitforge::Expected;
+using gaitforge::Status;
 
-int fail(const std::string& message) {
+int fail(std::string_view message) {
   spdlog::error("{}", message);
   return 1;
 }
@@ -77,8 +79,8 @@ int main(int argc, char** argv) {
   // A gait named as in a checkout (configs/gaits/X.toml) is also found in the installation.
   const std::string gait_file = gaitforge::paths::find_data_file(!params_path.empty() ? params_path : gait_path).string();
   if (!gait_file.empty()) {
-    Result<GaitFile> loaded = load_gait_file(gait_file);
-    if (!loaded.ok()) return fail(loaded.error().message);
+    Expected<GaitFile> loaded = load_gait_file(gait_file);
+    if (!loaded.ok()) return fail(loaded.error().message());
     config.gait = std::move(*loaded);
   } else {
     config.gait.gait = FourierGait{1.0, {}};  // no gait: hold the zero pose
@@ -97,19 +99,19 @@ int main(int argc, char** argv) {
   Trial trial(config);
   std::optional<TraceWriter> trace;
   if (!trace_out.empty()) {
-    Result<TraceWriter> opened = TraceWriter::open(trace_out, config.robot_type);
-    if (!opened.ok()) return fail(opened.error().message);
+    Expected<TraceWriter> opened = TraceWriter::open(trace_out, config.robot_type);
+    if (!opened.ok()) return fail(opened.error().message());
     trace.emplace(std::move(*opened));
     trial.set_trace(&*trace);
   }
 
-  Result<bool> ran = run_trial(trial, address, {}, &stop);
+  Status ran = run_trial(trial, address, {}, &stop);
   if (trace) {
-    Result<bool> closed = trace->close();
-    if (!closed.ok()) return fail(closed.error().message);
+    Status closed = trace->close();
+    if (!closed.ok()) return fail(closed.error().message());
   }
   if (stop.check() != 0) return stopped(stop.received());
-  if (!ran.ok()) return fail(ran.error().message);
+  if (!ran.ok()) return fail(ran.error().message());
 
   const TrialOutcome outcome = trial.outcome();
   spdlog::info("trial done: fitness {:.4f} = d_ball {:.3f} m + theta {:.4f} rad/s{}; walked {:.3f} m at {:.3f} m/s{}",
@@ -117,8 +119,8 @@ int main(int argc, char** argv) {
                outcome.distance_m, outcome.speed_m_s,
                outcome.fell ? fmt::format(", fell at {:.2f} s", outcome.fell_at_s) : std::string());
   if (!fitness_out.empty()) {
-    Result<bool> written = write_fitness_file(fitness_out, outcome);
-    if (!written.ok()) return fail(written.error().message);
+    Status written = write_fitness_file(fitness_out, outcome);
+    if (!written.ok()) return fail(written.error().message());
   }
   return EXIT_SUCCESS;
 }

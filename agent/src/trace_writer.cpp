@@ -17,7 +17,7 @@ void cells(std::string& line, const std::optional<Eigen::Vector3d>& value) {
 
 }  // namespace
 
-Result<TraceWriter> TraceWriter::open(const std::filesystem::path& path, int robot_type) {
+Expected<TraceWriter> TraceWriter::open(const std::filesystem::path& path, int robot_type) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) return Error{fmt::format("{}: cannot write the trace file", path.string())};
   TraceWriter writer(path, std::move(out), robot_type);
@@ -72,11 +72,11 @@ void TraceWriter::write(const TraceRow& row) {
   out_ << line_;
 }
 
-Result<bool> TraceWriter::close() {
+Status TraceWriter::close() {
   out_.flush();
   if (!out_) return Error{fmt::format("{}: writing the trace failed", path_.string())};
   out_.close();
-  return true;
+  return success();
 }
 
 }  // namespace gaitforge::agent

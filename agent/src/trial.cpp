@@ -67,23 +67,23 @@ std::string Trial::opening_frame() const {
   return out;
 }
 
-Result<bool> Trial::on_monitor_frame(std::string_view frame) {
-  Result<bool> applied = tracker_.apply(frame);
+Status Trial::on_monitor_frame(std::string_view frame) {
+  Status applied = tracker_.apply(frame);
   if (!applied.ok()) return applied;
   if (unum_ && side_) truth_ = tracker_.read(*side_, *unum_);
-  return true;
+  return success();
 }
 
-Result<CycleOutput> Trial::on_percept(std::string_view frame) {
-  const protocol::Status status = protocol::parse_percept(frame, percept_, {protocol::NumberMode::lenient, {}});
+Expected<CycleOutput> Trial::on_percept(std::string_view frame) {
+  const Status status = protocol::parse_percept(frame, percept_, {protocol::NumberMode::lenient, {}});
   ++percepts_;
   if (!status.ok()) {
-    return Error{fmt::format("percept {}: {} at byte {}", percepts_, status.error().reason, status.error().offset)};
+    return Error{fmt::format("percept {}: {} at byte {}", percepts_, status.error().message(), *status.error().offset())};
   }
   read_percept();
   CycleOutput out;
   if (phase_ == Phase::done) return out;
-  Result<bool> advanced = advance(out);
+  Status advanced = advance(out);
   if (!advanced.ok()) return advanced.error();
   if (phase_ != Phase::done) compose(out);
   write_trace();
@@ -120,7 +120,7 @@ void Trial::read_percept() {
   }
 }
 
-Result<bool> Trial::advance(CycleOutput& out) {
+Status Trial::advance(CycleOutput& out) {
   const int waited = percepts_ - phase_started_at_;
   auto enter = [&](Phase next) {
     phase_ = next;
@@ -131,7 +131,7 @@ Result<bool> Trial::advance(CycleOutput& out) {
       const protocol::AgentCommand init = protocol::InitCommand{config_.unum, config_.team_name};
       protocol::write_agent_command(init, out.agent_frame);
       enter(Phase::awaiting_init);
-      return true;
+      return success();
     }
     case Phase::awaiting_init:
       if (!unum_ || !side_) {
@@ -140,14 +140,14 @@ Result<bool> Trial::advance(CycleOutput& out) {
                                    "(number taken, team full, a third team, or robot type rules)",
                                    config_.unum, config_.team_name, kInitTimeoutCycles)};
         }
-        return true;
+        return success();
       }
       if (config_.beam) {
         const protocol::AgentCommand beam = protocol::BeamCommand{(*config_.beam)[0], (*config_.beam)[1], (*config_.beam)[2]};
         protocol::write_agent_command(beam, out.agent_frame);
       }
       enter(config_.use_trainer ? Phase::awaiting_body : Phase::awaiting_play_mode);
-      return true;
+      return success();
     case Phase::awaiting_body: {
       truth_ = tracker_.read(*side_, *unum_);
       if (!truth_.robot) {
@@ -156,7 +156,7 @@ Result<bool> Trial::advance(CycleOutput& out) {
                                    *side_ == protocol::FieldSide::left ? "left" : "right", *unum_, kBodyTimeoutCycles,
                                    tracker_.frames())};
         }
-        return true;
+        return success();
       }
       const TrialSettings& trial = config_.gait.trial;
       protocol::SetAgent move;
@@ -165,7 +165,7 @@ Result<bool> Trial::advance(CycleOutput& out) {
       move.move = std::array<double, 4>{trial.start_x_m, trial.start_y_m, kPlacementHeightM, trial.start_yaw_deg - 90.0};
       out.trainer_frames.push_back(trainer_frame(move));
       enter(Phase::placing);
-      return true;
+      return success();
     }
     case Phase::placing: {
       const TrialSettings& trial = config_.gait.trial;
@@ -176,25 +176,25 @@ Result<bool> Trial::advance(CycleOutput& out) {
           return Error{fmt::format("the server did not carry out the trainer move to ({}, {}) within {} percepts",
                                    trial.start_x_m, trial.start_y_m, kPlaceTimeoutCycles)};
         }
-        return true;
+        return success();
       }
       placed_at_s_ = now_s_;
       start_motion();
-      return true;
+      return success();
     }
     case Phase::awaiting_play_mode:
       if (may_move_in(play_mode_)) {
         placed_at_s_ = now_s_;
         start_motion();
       }
-      return true;
+      return success();
     case Phase::ramp:
       if (fallen()) {
         finish();
-        return true;
+        return success();
       }
       if (now_s_ - motion_started_at_s_ + 1e-9 >= plan_->ramp_s()) start_gait(out);
-      return true;
+      return success();
     case Phase::gait: {
       gait_time_s_ = now_s_ - motion_started_at_s_ - plan_->ramp_s();
       oscillation_.add_deg_s(gyro_deg_s_);
@@ -202,12 +202,12 @@ Result<bool> Trial::advance(CycleOutput& out) {
       const std::optional<double> length =
           config_.use_trainer ? std::optional<double>(config_.gait.trial.length_s) : config_.run_length_s;
       if (fallen() || (length && gait_time_s_ + 1e-9 >= *length)) finish();
-      return true;
+      return success();
     }
     case Phase::done:
-      return true;
+      return success();
   }
-  return true;
+  return success();
 }
 
 void Trial::start_motion() {

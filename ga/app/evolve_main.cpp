@@ -23,6 +23,8 @@
 namespace {
 
 using namespace gaitforge::ga;
+using gaitforge::Error;
+using gaitforge::Status;
 
 struct Options {
   std::string config;
@@ -51,8 +53,8 @@ Status create_run_folder(const Options& options, const RunConfig& config, const 
   return write_file_atomically(folder.overrides(), overrides_to_toml(options.overrides));
 }
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "gaitforge-evolve: %s\n", message.c_str());
+int fail(std::string_view message) {
+  fmt::print(stderr, "gaitforge-evolve: {}\n", message);
   return 1;
 }
 
@@ -89,23 +91,23 @@ int main(int argc, char** argv) {
   if (resuming) {
     if (!std::filesystem::exists(folder.config())) return fail(folder.root.string() + " holds no run (no config.toml)");
     auto stored = load_overrides(folder.overrides());
-    if (!stored) return fail(stored.error().message);
+    if (!stored) return fail(stored.error().message());
     options.overrides = *stored;
   } else {
     // Read the config before creating anything, so a bad file leaves no folder behind.
     auto checked = load_run_config(options.config);
-    if (!checked) return fail(checked.error().message);
+    if (!checked) return fail(checked.error().message());
     for (const std::string& file : options.initial_files) {
       auto genome = read_genome(file, checked->genes);
-      if (!genome) return fail("--initial: " + genome.error().message);
+      if (!genome) return fail(fmt::format("--initial: {}", genome.error().message()));
       options.overrides.initial.push_back(std::move(*genome));
     }
-    if (Status s = create_run_folder(options, *checked, folder); !s) return fail(s.error().message);
+    if (Status s = create_run_folder(options, *checked, folder); !s) return fail(s.error().message());
   }
   const bool own_family = std::filesystem::exists(folder.family());
   auto run_config = load_run_config(folder.config(), own_family ? std::optional(folder.family()) : std::nullopt);
-  if (!run_config) return fail(run_config.error().message);
-  if (Status s = apply_overrides(*run_config, options.overrides); !s) return fail(s.error().message);
+  if (!run_config) return fail(run_config.error().message());
+  if (Status s = apply_overrides(*run_config, options.overrides); !s) return fail(s.error().message());
 
   // Evaluations run inside their own folders: a relative program path means from here.
   std::string& program = run_config->evaluation.command.front();
@@ -123,7 +125,7 @@ int main(int argc, char** argv) {
   if (workers == 0) workers = std::max(1u, std::thread::hardware_concurrency());
 
   auto algorithm = make_algorithm(cfg);
-  if (!algorithm) return fail(algorithm.error().message);
+  if (!algorithm) return fail(algorithm.error().message());
   install_stop_handlers();
   Progress progress(stdout, ::isatty(STDOUT_FILENO) != 0, cfg.stop.generations);
   const ExecutorChoice choice{options.executor, workers};
@@ -132,13 +134,13 @@ int main(int argc, char** argv) {
   std::filesystem::path bindir = gaitforge::paths::own_executable_dir();
   if (uses_placeholder(cfg.evaluation.command, "bindir") || choice.name == "slurm") {
     auto copies = copy_programs(bindir, folder.programs());
-    if (!copies) return fail(copies.error().message);
+    if (!copies) return fail(copies.error().message());
     bindir = copies->bindir;
     progress.message(copies->description);
   }
   auto executor = make_executor(choice, cfg, folder, bindir, stop_requested,
                                 [&progress](const std::string& line) { progress.message(line); });
-  if (!executor) return fail(executor.error().message);
+  if (!executor) return fail(executor.error().message());
   const std::string operators =
       paper_ga ? fmt::format(" ({} elites, {} crossover, {} mutation)", plan.elites, plan.crossover, plan.mutation) : "";
   progress.message(fmt::format("{} {}: {}, {}{} genes, population {}{}, {} generations, seed {}, {}",
@@ -149,7 +151,7 @@ int main(int argc, char** argv) {
 
   const CoordinatorContext context{cfg, folder, **algorithm, **executor, progress, stop_requested, bindir};
   auto result = evolve(context);
-  if (!result) return fail(result.error().message);
+  if (!result) return fail(result.error().message());
 
   std::printf("stopped: %s after %zu generations\n", std::string(describe(result->reason)).c_str(), result->generations);
   if (std::ifstream table{folder.best_table()}) std::cout << "\n" << table.rdbuf() << "\n";

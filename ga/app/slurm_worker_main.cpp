@@ -12,6 +12,7 @@
 #include "gaitforge/ga/stop_signal.hpp"
 
 using namespace gaitforge::ga;
+using gaitforge::Status;
 
 int main(int argc, char** argv) {
   std::string manifest_file;
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
   }
   auto manifest = load_manifest(manifest_file);
   if (!manifest) {
-    std::fprintf(stderr, "gaitforge-slurm-worker: %s\n", manifest.error().message.c_str());
+    fmt::print(stderr, "gaitforge-slurm-worker: {}\n", manifest.error().message());
     return 1;
   }
   const auto share = share_of(*manifest, index);
@@ -43,7 +44,7 @@ int main(int argc, char** argv) {
   int failures = 0;
   const bool finished = executor.run(share, [&](std::size_t task, const EvaluationOutcome& outcome) {
     if (Status s = write_outcome(outcome_file(share[task]), outcome); !s) {
-      std::fprintf(stderr, "gaitforge-slurm-worker: %s\n", s.error().message.c_str());
+      fmt::print(stderr, "gaitforge-slurm-worker: {}\n", s.error().message());
       ++failures;
     }
   });

@@ -9,6 +9,7 @@
 
 int main(int argc, char** argv) {
   using namespace gaitforge::ga;
+  using gaitforge::Status;
   TrialRequest request;
   const std::filesystem::path here = gaitforge::paths::own_executable_dir();
   request.server = here / "gaitforge-server";
@@ -38,7 +39,8 @@ int main(int argc, char** argv) {
   install_stop_handlers();
   const Status result = run_trial(request, stop_requested);
   if (!result) {
-    std::fprintf(stderr, "gaitforge-trial: %s\n", result.error().message.c_str());
+    const std::string_view message = result.error().message();
+    std::fprintf(stderr, "gaitforge-trial: %.*s\n", static_cast<int>(message.size()), message.data());
     return 1;
   }
   return 0;

@@ -202,7 +202,7 @@ Status read_family(const ConfigReader& reader, const toml::node& node, const std
   std::filesystem::path file = family_file.value_or(std::filesystem::path(*path));
   if (file.is_relative()) file = base_dir / file;
   auto family = load_family(file);
-  if (!family) return reader.at(node.source(), "family", family.error().message);
+  if (!family) return reader.at(node.source(), "family", family.error().message());
   config.genes = family->genes;
   config.family = std::move(*family);
   config.family_file = std::filesystem::absolute(file).lexically_normal();
@@ -227,7 +227,7 @@ Status read_evaluation(const ConfigReader& reader, const toml::table& evaluation
     if (!argv) return argv.error();
     if (argv->empty()) return reader.at(command->source(), "evaluation.command", "must name a program");
     for (const std::string& argument : *argv) {
-      if (Status s = check_template_argument(argument); !s) return reader.at(command->source(), "evaluation.command", s.error().message);
+      if (Status s = check_template_argument(argument); !s) return reader.at(command->source(), "evaluation.command", s.error().message());
     }
     config.evaluation.command = std::move(*argv);
   }

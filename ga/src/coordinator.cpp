@@ -284,7 +284,7 @@ Expected<RunResult> evolve(const CoordinatorContext& context) {
   CoordinatorState state;
   if (*checkpoint) {
     if (Status s = context.algorithm.restore_state((*checkpoint)->algorithm); !s) {
-      return Error{context.folder.checkpoint().string() + ": " + s.error().message};
+      return Error{fmt::format("{}: {}", context.folder.checkpoint().string(), s.error().message())};
     }
     state = (*checkpoint)->state;
   }

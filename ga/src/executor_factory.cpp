@@ -18,7 +18,7 @@ Expected<std::unique_ptr<Executor>> make_executor(const ExecutorChoice& choice, 
   }
   if (choice.name == "slurm") {
     auto slurm = SlurmExecutor::create(config.slurm, policy, folder.root, bindir, std::move(stop_requested), std::move(tell));
-    if (!slurm) return Error{"--executor slurm: " + slurm.error().message};
+    if (!slurm) return Error{fmt::format("--executor slurm: {}", slurm.error().message())};
     return std::unique_ptr<Executor>(std::move(*slurm));
   }
   return Error{"--executor must be local or slurm, is '" + choice.name + "'"};

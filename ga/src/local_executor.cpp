@@ -66,11 +66,11 @@ bool LocalExecutor::run(std::span<const EvaluationTask> tasks, const DoneFn& don
       done(task, EvaluationOutcome{*result, attempt, {}});
       return;
     }
-    log_line(tasks[task].log_file, fmt::format("== attempt {} failed: {}", attempt, result.error().message));
+    log_line(tasks[task].log_file, fmt::format("== attempt {} failed: {}", attempt, result.error().message()));
     if (attempt < max_attempts) {
       queue.emplace_front(task, attempt + 1);
     } else {
-      done(task, EvaluationOutcome{std::nullopt, attempt, result.error().message});
+      done(task, EvaluationOutcome{std::nullopt, attempt, std::string(result.error().message())});
     }
   };
 
@@ -107,7 +107,7 @@ bool LocalExecutor::run(std::span<const EvaluationTask> tasks, const DoneFn& don
       auto result = judge_attempt(exit, timed_out, settings_.timeout_s, tasks[slot.task].fitness_file);
       if (!result && !timed_out && !exit->success()) {
         const std::string said = last_log_line(tasks[slot.task].log_file);
-        if (!said.empty()) result = Error{result.error().message + ": " + said};
+        if (!said.empty()) result = Error{fmt::format("{}: {}", result.error().message(), said)};
       }
       const std::size_t task = slot.task;
       const int attempt = slot.attempt;

@@ -74,7 +74,7 @@ Status PaperGa::restore_state(const toml::table& state) {
   const auto rng_text = state["rng"].value<std::string>();
   if (!rng_text) return Error{"checkpoint: algorithm.rng missing"};
   auto rng = Rng::from_state(*rng_text);
-  if (!rng) return Error{"checkpoint: algorithm.rng: " + rng.error().message};
+  if (!rng) return Error{"checkpoint: algorithm.rng: " + std::string(rng.error().message())};
   const toml::array* genomes = state["population"].as_array();
   const toml::array* fitness = state["fitness"].as_array();
   if (!genomes || !fitness || genomes->size() != fitness->size()) {

@@ -60,7 +60,7 @@ void cancel_and_wait(const SlurmQueue& queue, const std::vector<std::string>& jo
   while (Clock::now() < deadline) {
     auto tasks = queue.tasks(jobs);
     if (!tasks) {
-      tell("slurm: cannot tell whether jobs " + fmt::format("{}", fmt::join(jobs, ",")) + " are gone: " + tasks.error().message);
+      tell(fmt::format("slurm: cannot tell whether jobs {} are gone: {}", fmt::join(jobs, ","), tasks.error().message()));
       return;
     }
     if (std::none_of(tasks->begin(), tasks->end(), [](const ArrayTaskState& t) { return slurm_state_active(t.state); })) return;
@@ -222,7 +222,7 @@ bool SlurmExecutor::run(std::span<const EvaluationTask> tasks, const DoneFn& don
           if (reported[task]) continue;
           auto outcome = read_outcome(outcome_file(tasks[task]));
           if (!outcome) {
-            report(task, EvaluationOutcome{std::nullopt, 1, outcome.error().message});
+            report(task, EvaluationOutcome{std::nullopt, 1, std::string(outcome.error().message())});
           } else if (*outcome) {
             report(task, **outcome);
           }
@@ -251,9 +251,9 @@ bool SlurmExecutor::run(std::span<const EvaluationTask> tasks, const DoneFn& don
         active.push_back(std::move(*submission));
         return;
       }
-      tell_("slurm: " + submission.error().message);
+      tell_(fmt::format("slurm: {}", submission.error().message()));
       std::vector<std::size_t> again;
-      lose(which, submission.error().message, again);
+      lose(which, std::string(submission.error().message()), again);
       which = std::move(again);
     }
   };
@@ -277,7 +277,7 @@ bool SlurmExecutor::run(std::span<const EvaluationTask> tasks, const DoneFn& don
       for (const Submission& submission : active) jobs.push_back(submission.job);
       auto states = queue_.tasks(jobs);
       if (!states) {
-        tell_("slurm: " + states.error().message);
+        tell_(fmt::format("slurm: {}", states.error().message()));
       } else {
         std::vector<std::size_t> again;
         for (Submission& submission : active) {

@@ -70,7 +70,7 @@ std::optional<std::string> end_state_in_task_log(std::string_view log) {
 
 Expected<SlurmQueue::Output> SlurmQueue::run(std::vector<std::string> argv) const {
   auto child = ChildProcess::spawn({argv, {}, command_log_, true, false});
-  if (!child) return Error{argv.front() + ": " + child.error().message};
+  if (!child) return Error{fmt::format("{}: {}", argv.front(), child.error().message())};
   std::string text;
   char buffer[4096];
   for (;;) {

@@ -92,7 +92,7 @@ Status run_trial(const TrialRequest& request, const std::function<bool()>& stop_
                                        "--no-referee", "--seed", std::to_string(request.seed), "--quiet"};
   if (!request.monitor_log.empty()) server_argv.insert(server_argv.end(), {"--monitor-log", request.monitor_log.string()});
   auto server = ChildProcess::spawn({server_argv, {}, {}, true, false});
-  if (!server) return Error{"server: " + server.error().message};
+  if (!server) return Error{fmt::format("server: {}", server.error().message())};
   auto ports = await_ports(*server, request.startup_timeout_s, stop_requested);
   if (!ports) return ports.error();
 
@@ -104,7 +104,7 @@ Status run_trial(const TrialRequest& request, const std::function<bool()>& stop_
   }
   agent_argv.insert(agent_argv.end(), {"--seed", std::to_string(request.seed)});
   auto agent = ChildProcess::spawn({agent_argv, {}, {}, false, false});
-  if (!agent) return Error{"agent: " + agent.error().message};
+  if (!agent) return Error{fmt::format("agent: {}", agent.error().message())};
   const ExitWatch agent_exit(agent->pid());
   const ExitWatch server_exit(server->pid());
 

@@ -30,15 +30,15 @@ std::variant<MonitorLogReader, std::string> MonitorLogReader::open(const std::st
     if (text.size() > UINT32_MAX) return line_error(path, number, 0, "line too long");
     auto frame = parse_monitor_frame(text, options);
     if (!frame.ok()) {
-      const std::string_view reason = ended ? frame.error().reason : "truncated: the file ends inside this line";
-      return line_error(path, number, frame.error().offset, reason);
+      const std::string_view reason = ended ? frame.error().message() : "truncated: the file ends inside this line";
+      return line_error(path, number, *frame.error().offset(), reason);
     }
     if (lines.empty() && frame->kind != MonitorFrameKind::full) {
       return line_error(path, number, 0, "the first line is not a full frame (RSG)");
     }
     if (const Status applied = scene.apply(*frame); !applied.ok()) {
       return line_error(path, number, 0,
-                        std::string(applied.error().reason) + " (scene node " + std::to_string(applied.error().offset) + ")");
+                        std::string(applied.error().message()) + " (scene node " + std::to_string(*applied.error().offset()) + ")");
     }
     if (frame->state.time_s) time_s = *frame->state.time_s;
     lines.push_back({offset, static_cast<std::uint32_t>(text.size()), frame->kind, time_s});
@@ -53,7 +53,7 @@ MonitorLogReader::MonitorLogReader(std::string path, std::ifstream file, std::ve
                                    MonitorOptions options)
     : path_(std::move(path)), file_(std::move(file)), lines_(std::move(lines)), options_(options) {}
 
-Result<MonitorFrame> MonitorLogReader::frame(std::size_t index) {
+Expected<MonitorFrame> MonitorLogReader::frame(std::size_t index) {
   if (index >= lines_.size()) return Error{index, "no such line in the log"};
   const MonitorLogLine& line = lines_[index];
   buffer_.resize(line.length);

@@ -189,7 +189,7 @@ Status parse_monitor_frame(std::string_view frame, MonitorFrame& out, const Moni
   return {};
 }
 
-Result<MonitorFrame> parse_monitor_frame(std::string_view frame, const MonitorOptions& options) {
+Expected<MonitorFrame> parse_monitor_frame(std::string_view frame, const MonitorOptions& options) {
   MonitorFrame out;
   if (const Status status = parse_monitor_frame(frame, out, options); !status) return status.error();
   return out;

@@ -288,7 +288,7 @@ Status parse_percept(std::string_view frame, Percept& out, const PerceptOptions&
   return syntax;
 }
 
-Result<Percept> parse_percept(std::string_view frame, const PerceptOptions& options) {
+Expected<Percept> parse_percept(std::string_view frame, const PerceptOptions& options) {
   Percept percept;
   const Status status = parse_percept(frame, percept, options);
   if (!status) return status.error();

@@ -15,11 +15,11 @@ int main(int argc, char** argv) {
   const Settings& settings = std::get<Settings>(parsed);
   configure_logging(settings.log);
   auto created = Server::create(settings);
-  if (const auto* message = std::get_if<std::string>(&created)) {
-    std::cerr << "gaitforge-server: " << *message << '\n';
+  if (!created) {
+    std::cerr << "gaitforge-server: " << created.error().message() << '\n';
     return 1;
   }
-  auto& server = *std::get<std::unique_ptr<Server>>(created);
+  Server& server = **created;
   std::printf("listening agent=%u monitor=%u\n", static_cast<unsigned>(server.agent_port()),
               static_cast<unsigned>(server.monitor_port()));
   std::fflush(stdout);

@@ -71,8 +71,8 @@ void Connection::read_available() {
       unprocessed_bytes_ += frame->size();
     }
     if (decoder_.failed()) {
-      close(fmt::format("{} (limit {} bytes) at stream byte {}", decoder_.error().reason,
-                        decoder_.max_frame_bytes(), decoder_.error().offset));
+      close(fmt::format("{} (limit {} bytes) at stream byte {}", decoder_.error().message(),
+                        decoder_.max_frame_bytes(), *decoder_.error().offset()));
       return;
     }
     if (decoder_.buffered_bytes() == 0) {

@@ -117,12 +117,12 @@ FrameEffects Match::agent_frame(AgentId id, std::string_view frame) {
   if (agent == nullptr || agent->disconnected) return effects;
   const protocol::AgentCommands parsed = protocol::parse_agent_commands(frame);
   for (const auto& warning : parsed.warnings) {
-    warn_once(*agent, warning.reason, fmt::format("{} at byte {}", warning.reason, warning.offset));
+    warn_once(*agent, warning.message(), fmt::format("{} at byte {}", warning.message(), *warning.offset()));
   }
   if (parsed.error) {
-    warn_once(*agent, parsed.error->reason,
-              fmt::format("{} at byte {}; the rest of that frame was ignored", parsed.error->reason,
-                          parsed.error->offset));
+    warn_once(*agent, parsed.error->message(),
+              fmt::format("{} at byte {}; the rest of that frame was ignored", parsed.error->message(),
+                          *parsed.error->offset()));
   }
   for (const auto& command : parsed.commands) realise_command(*agent, command, effects);
   return effects;
@@ -302,10 +302,10 @@ void Match::remove_body(Agent& agent) {
 void Match::trainer_frame(std::string_view frame, WarnedKinds* warned) {
   const protocol::TrainerCommands parsed = protocol::parse_trainer_commands(frame);
   for (const auto& warning : parsed.warnings) {
-    const std::string_view command = frame.substr(std::min<std::size_t>(warning.offset, frame.size()));
+    const std::string_view command = frame.substr(std::min<std::size_t>(*warning.offset(), frame.size()));
     const std::string_view name = command.substr(0, command.find_first_of(" ()", 1));
-    if (warned != nullptr && !warned->insert(fmt::format("{} {}", warning.reason, name)).second) continue;
-    spdlog::warn("trainer command ignored: {} at byte {}: {}{}", warning.reason, warning.offset,
+    if (warned != nullptr && !warned->insert(fmt::format("{} {}", warning.message(), name)).second) continue;
+    spdlog::warn("trainer command ignored: {} at byte {}: {}{}", warning.message(), *warning.offset(),
                  command.substr(0, kQuotedCommandBytes), warned != nullptr ? " (further ones not logged)" : "");
   }
   for (const auto& command : parsed.commands) {

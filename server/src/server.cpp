@@ -349,25 +349,25 @@ int Server::Impl::run(bool handle_signals) {
   return 0;
 }
 
-std::variant<std::unique_ptr<Server>, std::string> Server::create(const Settings& settings) {
+Expected<std::unique_ptr<Server>> Server::create(const Settings& settings) {
   boost::system::error_code error;
   const auto address = asio::ip::make_address(settings.network.bind_address, error);
-  if (error) return fmt::format("--bind {}: not an IP address", settings.network.bind_address);
+  if (error) return Error{fmt::format("--bind {}: not an IP address", settings.network.bind_address)};
   auto impl = std::make_unique<Impl>(settings);
-  auto open = [&](tcp::acceptor& acceptor, std::uint16_t port, std::string_view what) -> std::optional<std::string> {
+  auto open = [&](tcp::acceptor& acceptor, std::uint16_t port, std::string_view what) -> Status {
     const tcp::endpoint endpoint(address, port);
     acceptor.open(endpoint.protocol(), error);
     if (!error) acceptor.set_option(tcp::acceptor::reuse_address(true), error);
     if (!error) acceptor.bind(endpoint, error);
     if (!error) acceptor.listen(asio::socket_base::max_listen_connections, error);
-    if (error) return fmt::format("{} port {} on {}: {}", what, port, settings.network.bind_address, error.message());
-    return std::nullopt;
+    if (error) return Error{fmt::format("{} port {} on {}: {}", what, port, settings.network.bind_address, error.message())};
+    return success();
   };
-  if (auto message = open(impl->agent_acceptor, settings.network.agent_port, "agent")) return *message;
-  if (auto message = open(impl->monitor_acceptor, settings.network.monitor_port, "monitor")) return *message;
+  if (Status opened = open(impl->agent_acceptor, settings.network.agent_port, "agent"); !opened) return opened.error();
+  if (Status opened = open(impl->monitor_acceptor, settings.network.monitor_port, "monitor"); !opened) return opened.error();
   if (!settings.monitor_log.path.empty()) {
     auto writer = MonitorLogWriter::open(settings.monitor_log, settings.timing.monitor_interval_cycles);
-    if (auto* message = std::get_if<std::string>(&writer)) return *message;
+    if (auto* message = std::get_if<std::string>(&writer)) return Error{*message};
     impl->monitor_log = std::move(std::get<std::unique_ptr<MonitorLogWriter>>(writer));
   }
   return std::unique_ptr<Server>(new Server(std::move(impl)));

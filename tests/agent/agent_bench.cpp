@@ -43,7 +43,7 @@ void BM_AgentCycle(benchmark::State& state) {
   const std::vector<std::string> setup = fixture("rest.txt");
   const std::vector<std::string> frames = walking_percepts(5000);
   agent::AgentConfig config;
-  agent::Result<agent::GaitFile> gait = agent::load_gait_file(std::string(GAITFORGE_SOURCE_DIR) + "/configs/gaits/paper-table1.toml");
+  Expected<agent::GaitFile> gait = agent::load_gait_file(std::string(GAITFORGE_SOURCE_DIR) + "/configs/gaits/paper-table1.toml");
   config.gait = *gait;
   auto fresh_trial = [&] {
     auto trial = std::make_unique<agent::Trial>(config);
@@ -54,7 +54,7 @@ void BM_AgentCycle(benchmark::State& state) {
   std::size_t k = 0;
   std::size_t bytes = 0;
   for (auto _ : state) {
-    agent::Result<agent::CycleOutput> out = trial->on_percept(frames[k]);
+    Expected<agent::CycleOutput> out = trial->on_percept(frames[k]);
     bytes += out->agent_frame.size();
     benchmark::DoNotOptimize(out);
     if (++k == frames.size()) {

@@ -26,8 +26,8 @@ std::vector<double> random_genes(std::size_t count, std::uint32_t seed) {
 }
 
 TEST(AgentGaitFamily, ThePaperFamilyFileIsTheBuiltInFamily) {
-  const Result<GaitFamily> file = load_gait_family(kFamilies / "paper-19.toml");
-  ASSERT_TRUE(file.ok()) << file.error().message;
+  const Expected<GaitFamily> file = load_gait_family(kFamilies / "paper-19.toml");
+  ASSERT_TRUE(file.ok()) << file.error().message();
   EXPECT_EQ(file->genes, paper_family().genes);
   for (std::uint32_t seed = 1; seed <= 20; ++seed) {
     const std::vector<double> genes = random_genes(file->genes.size(), seed);
@@ -49,8 +49,8 @@ TEST(AgentGaitFamily, EveryShippedFamilyLoadsAndItsLimitsMatchTheDatasheet) {
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kFamilies)) {
     SCOPED_TRACE(entry.path().string());
-    const Result<GaitFamily> family = load_gait_family(entry.path());
-    ASSERT_TRUE(family.ok()) << family.error().message;
+    const Expected<GaitFamily> family = load_gait_family(entry.path());
+    ASSERT_TRUE(family.ok()) << family.error().message();
     ++count;
     const toml::table root = toml::parse_file(entry.path().string());
     // Every joint the family moves has a speed and a range limit that name it.
@@ -92,8 +92,8 @@ TEST(AgentGaitFamily, EveryShippedFamilyLoadsAndItsLimitsMatchTheDatasheet) {
 }
 
 TEST(AgentGaitFamily, AMirrorThatNegatesRunsTheLeftJointHalfAPeriodLateUpsideDown) {
-  const Result<GaitFamily> family = load_gait_family(kFamilies / "walk-2h.toml");
-  ASSERT_TRUE(family.ok()) << family.error().message;
+  const Expected<GaitFamily> family = load_gait_family(kFamilies / "walk-2h.toml");
+  ASSERT_TRUE(family.ok()) << family.error().message();
   const FourierGait gait = *decode(*family, random_genes(family->genes.size(), 7));
   const double period = gait.period_s;
   const JointOscillator& left_roll = *find_oscillator(gait, nao::JointId::l_hip_roll);
@@ -129,8 +129,8 @@ from = "lle4"
 shift_periods = 0.5
 )";
   std::ofstream(dir / "params.toml") << "family = \"family.toml\"\n[genes]\nperiod = 0.8\nK = 12.5\n[fitness]\nheading_drift_weight_per_rad = 2\n";
-  const Result<GaitFile> file = load_gait_file(dir / "params.toml");
-  ASSERT_TRUE(file.ok()) << file.error().message;
+  const Expected<GaitFile> file = load_gait_file(dir / "params.toml");
+  ASSERT_TRUE(file.ok()) << file.error().message();
   EXPECT_EQ(file->gait.period_s, 0.8);
   const JointOscillator& knee = *find_oscillator(file->gait, nao::JointId::r_knee);
   EXPECT_EQ(knee.offset_deg, -40.0);
@@ -140,19 +140,19 @@ shift_periods = 0.5
   EXPECT_EQ(file->fitness.lateral_deviation_weight_per_m, 0.0);
 
   std::ofstream(dir / "params.toml") << "family = \"family.toml\"\n[genes]\nK = 12.5\n";
-  const Result<GaitFile> missing = load_gait_file(dir / "params.toml");
+  const Expected<GaitFile> missing = load_gait_file(dir / "params.toml");
   ASSERT_FALSE(missing.ok());
-  EXPECT_NE(missing.error().message.find("genes.period: missing gene"), std::string::npos) << missing.error().message;
+  EXPECT_NE(missing.error().message().find("genes.period: missing gene"), std::string::npos) << missing.error().message();
   std::ofstream(dir / "params.toml") << "family = \"nowhere.toml\"\n[genes]\nK = 12.5\n";
-  const Result<GaitFile> absent = load_gait_file(dir / "params.toml");
+  const Expected<GaitFile> absent = load_gait_file(dir / "params.toml");
   ASSERT_FALSE(absent.ok());
-  EXPECT_NE(absent.error().message.find("nowhere.toml: cannot open the gait family file"), std::string::npos);
+  EXPECT_NE(absent.error().message().find("nowhere.toml: cannot open the gait family file"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
 std::string family_error(std::string_view text) {
-  const Result<GaitFamily> family = parse_gait_family(text, "f.toml");
-  return family.ok() ? std::string("(no error)") : family.error().message;
+  const Expected<GaitFamily> family = parse_gait_family(text, "f.toml");
+  return family.ok() ? std::string("(no error)") : std::string(family.error().message());
 }
 
 TEST(AgentGaitFamily, BadFamiliesNameFileLineAndKey) {

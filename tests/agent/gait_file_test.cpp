@@ -10,8 +10,8 @@ namespace {
 const std::filesystem::path kGaits = std::filesystem::path(GAITFORGE_SOURCE_DIR) / "configs" / "gaits";
 
 TEST(AgentGaitFile, Table1Loads) {
-  const Result<GaitFile> file = load_gait_file(kGaits / "paper-table1.toml");
-  ASSERT_TRUE(file.ok()) << file.error().message;
+  const Expected<GaitFile> file = load_gait_file(kGaits / "paper-table1.toml");
+  ASSERT_TRUE(file.ok()) << file.error().message();
   EXPECT_DOUBLE_EQ(file->gait.period_s, 0.3711);
   ASSERT_EQ(file->gait.joints.size(), 12u);
   const JointOscillator& shoulder = *find_oscillator(file->gait, nao::JointId::l_shoulder_pitch);
@@ -34,15 +34,15 @@ TEST(AgentGaitFile, EveryShippedGaitLoads) {
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kGaits)) {
     if (entry.path().extension() != ".toml") continue;
-    const Result<GaitFile> file = load_gait_file(entry.path());
-    EXPECT_TRUE(file.ok()) << file.error().message;
+    const Expected<GaitFile> file = load_gait_file(entry.path());
+    EXPECT_TRUE(file.ok()) << file.error().message();
     ++count;
   }
   EXPECT_GE(count, 2);
 }
 
 TEST(AgentGaitFile, GeneralFormReadsJointsByEitherName) {
-  const Result<GaitFile> file = parse_gait_file(R"(
+  const Expected<GaitFile> file = parse_gait_file(R"(
 [gait]
 period_s = 2
 [gait.joints.lle3]
@@ -54,7 +54,7 @@ offset_deg = -40
 [control]
 gain_per_cycle = 0.3
 )", "inline.toml");
-  ASSERT_TRUE(file.ok()) << file.error().message;
+  ASSERT_TRUE(file.ok()) << file.error().message();
   EXPECT_EQ(file->gait.period_s, 2.0);
   const JointOscillator& hip = *find_oscillator(file->gait, nao::JointId::l_hip_pitch);
   ASSERT_EQ(hip.harmonics.size(), 2u);
@@ -65,8 +65,8 @@ gain_per_cycle = 0.3
 }
 
 std::string error_of(std::string_view text) {
-  const Result<GaitFile> file = parse_gait_file(text, "bad.toml");
-  return file.ok() ? std::string("(no error)") : file.error().message;
+  const Expected<GaitFile> file = parse_gait_file(text, "bad.toml");
+  return file.ok() ? std::string("(no error)") : std::string(file.error().message());
 }
 
 constexpr std::string_view kGenes = R"([genes]
@@ -118,9 +118,9 @@ TEST(AgentGaitFile, BadFilesNameFileLineAndKey) {
 }
 
 TEST(AgentGaitFile, MissingFileIsAnError) {
-  const Result<GaitFile> file = load_gait_file("/nonexistent/gait.toml");
+  const Expected<GaitFile> file = load_gait_file("/nonexistent/gait.toml");
   ASSERT_FALSE(file.ok());
-  EXPECT_EQ(file.error().message, "/nonexistent/gait.toml: cannot open the gait file");
+  EXPECT_EQ(file.error().message(), "/nonexistent/gait.toml: cannot open the gait file");
 }
 
 }  // namespace

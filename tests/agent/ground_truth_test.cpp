@@ -15,7 +15,7 @@ TEST(AgentGroundTruth, FindsTorsoFeetCentreOfMassAndBallInTheRecordedMonitorStre
   const std::vector<std::string> frames = testing::read_fixture_lines("monitor.txt");
   ASSERT_EQ(frames.size(), 200u);
   GroundTruthTracker tracker(0);
-  for (int i = 0; i < 3; ++i) ASSERT_TRUE(tracker.apply(frames[i]).ok()) << tracker.apply(frames[i]).error().message;
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(tracker.apply(frames[i]).ok()) << tracker.apply(frames[i]).error().message();
   // Frame 3: after init and beam (-3, 0, 0), as the recording's SLT of the torso shows.
   GroundTruth truth = tracker.read(protocol::FieldSide::left, 1);
   ASSERT_TRUE(truth.robot);
@@ -53,9 +53,9 @@ TEST(AgentGroundTruth, FindsTorsoFeetCentreOfMassAndBallInTheRecordedMonitorStre
 
 TEST(AgentGroundTruth, BadMonitorFrameIsAnError) {
   GroundTruthTracker tracker(0);
-  const Result<bool> result = tracker.apply("((time 1))(RDS 0 1)((nd");
+  const Status result = tracker.apply("((time 1))(RDS 0 1)((nd");
   ASSERT_FALSE(result.ok());
-  EXPECT_EQ(result.error().message.rfind("monitor frame 1: ", 0), 0u) << result.error().message;
+  EXPECT_EQ(result.error().message().rfind("monitor frame 1: ", 0), 0u) << result.error().message();
 }
 
 }  // namespace

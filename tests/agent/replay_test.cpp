@@ -30,7 +30,7 @@ std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& path
 }
 
 struct Replayed {
-  Result<bool> result = Error{"not run"};
+  Status result = Error{"not run"};
   int percepts = 0;
   std::vector<std::string> received;
   std::vector<std::vector<std::string>> trace;
@@ -42,7 +42,7 @@ Replayed replay(const std::vector<std::string>& frames, AgentConfig config = {})
       std::filesystem::temp_directory_path() / fmt::format("gaitforge-agent-replay-{}.csv", static_cast<long>(::getpid()));
   testing::ReplayServer server(frames);
   Trial trial(config);
-  Result<TraceWriter> trace = TraceWriter::open(trace_path, config.robot_type);
+  Expected<TraceWriter> trace = TraceWriter::open(trace_path, config.robot_type);
   EXPECT_TRUE(trace.ok());
   trial.set_trace(&*trace);
   Replayed out;
@@ -62,13 +62,13 @@ void expect_trace_shows_recorded_angles(const std::string& fixture) {
   const Replayed run = replay(frames);
   // The recording ends, the stand-in closes: the agent says so instead of hanging.
   ASSERT_FALSE(run.result.ok());
-  EXPECT_NE(run.result.error().message.find("the server closed the agent connection after"), std::string::npos)
-      << run.result.error().message;
+  EXPECT_NE(run.result.error().message().find("the server closed the agent connection after"), std::string::npos)
+      << run.result.error().message();
   EXPECT_EQ(run.percepts, static_cast<int>(frames.size()));
   ASSERT_EQ(run.trace.size(), frames.size() + 1);  // header + one row per percept
   const std::vector<std::string>& header = run.trace[0];
   for (std::size_t k = 0; k < frames.size(); ++k) {
-    const protocol::Result<protocol::Percept> percept = protocol::parse_percept(frames[k]);
+    const Expected<protocol::Percept> percept = protocol::parse_percept(frames[k]);
     ASSERT_TRUE(percept.ok());
     const std::vector<std::string>& row = run.trace[k + 1];
     ASSERT_EQ(row.size(), header.size()) << "row " << k;
@@ -114,13 +114,13 @@ TEST(AgentReplay, WithoutATrainerItWaitsForPlayOnThenRunsTheGaitForTheTrialLengt
   // The kickoff recording: a monitor sent (kickOff Left) after frame 51, (playMode PlayOn) after 151.
   const std::vector<std::string> frames = testing::read_fixture_lines("kickoff.txt");
   AgentConfig config;
-  Result<GaitFile> gait = load_gait_file(std::filesystem::path(GAITFORGE_SOURCE_DIR) / "configs/gaits/crouch-sway.toml");
-  ASSERT_TRUE(gait.ok()) << gait.error().message;
+  Expected<GaitFile> gait = load_gait_file(std::filesystem::path(GAITFORGE_SOURCE_DIR) / "configs/gaits/crouch-sway.toml");
+  ASSERT_TRUE(gait.ok()) << gait.error().message();
   config.gait = *gait;
   config.gait.trial.ramp_s = 0.5;
   config.run_length_s = 1.0;
   const Replayed run = replay(frames, config);
-  ASSERT_TRUE(run.result.ok()) << run.result.error().message;
+  ASSERT_TRUE(run.result.ok()) << run.result.error().message();
   const auto& header = run.trace[0];
   const auto phase = std::find(header.begin(), header.end(), "phase") - header.begin();
   const auto target_knee = std::find(header.begin(), header.end(), "target_llj4_deg") - header.begin();
@@ -133,9 +133,9 @@ TEST(AgentReplay, WithoutATrainerItWaitsForPlayOnThenRunsTheGaitForTheTrialLengt
     }
   }
   // It moves from the first kick-off mode on, and not before.
-  const protocol::Result<protocol::Percept> ramp_percept = protocol::parse_percept(frames[first_ramp - 1]);
+  const Expected<protocol::Percept> ramp_percept = protocol::parse_percept(frames[first_ramp - 1]);
   EXPECT_EQ(ramp_percept->game_state->play_mode, "KickOff_Left");
-  const protocol::Result<protocol::Percept> before = protocol::parse_percept(frames[first_ramp - 2]);
+  const Expected<protocol::Percept> before = protocol::parse_percept(frames[first_ramp - 2]);
   EXPECT_EQ(before->game_state->play_mode, "BeforeKickOff");
   EXPECT_EQ(first_gait - first_ramp, 25);  // 0.5 s of ramp
   EXPECT_EQ(run.trace[last][phase], "done");
@@ -155,7 +155,7 @@ TEST(AgentReplay, RefusedInitIsAnErrorNotAHang) {
   const std::vector<std::string> frames(kInitTimeoutCycles + 20, testing::read_fixture_lines("rest.txt")[1]);
   const Replayed run = replay(frames);
   ASSERT_FALSE(run.result.ok());
-  EXPECT_NE(run.result.error().message.find("the server refused init"), std::string::npos) << run.result.error().message;
+  EXPECT_NE(run.result.error().message().find("the server refused init"), std::string::npos) << run.result.error().message();
 }
 
 TEST(AgentReplay, BadPerceptIsAnErrorNamingTheByte) {
@@ -164,7 +164,7 @@ TEST(AgentReplay, BadPerceptIsAnErrorNamingTheByte) {
   frames[4] = "(time (now 1.00))(GS (t 0.00) (pm BeforeKickOff))(HJ (n hj1) (ax 0.00)))";
   const Replayed run = replay(frames);
   ASSERT_FALSE(run.result.ok());
-  EXPECT_NE(run.result.error().message.find("percept 5: "), std::string::npos) << run.result.error().message;
+  EXPECT_NE(run.result.error().message().find("percept 5: "), std::string::npos) << run.result.error().message();
 }
 
 TEST(AgentReplay, UnreachableServerIsAnError) {
@@ -173,10 +173,10 @@ TEST(AgentReplay, UnreachableServerIsAnError) {
   const int port = probe.local_endpoint().port();
   probe.close();
   Trial trial(AgentConfig{});
-  const Result<bool> result = run_trial(trial, {"127.0.0.1", port, std::nullopt}, {2.0, 2.0});
+  const Status result = run_trial(trial, {"127.0.0.1", port, std::nullopt}, {2.0, 2.0});
   ASSERT_FALSE(result.ok());
-  EXPECT_NE(result.error().message.find(fmt::format("cannot connect to the agent port at 127.0.0.1:{}", port)), std::string::npos)
-      << result.error().message;
+  EXPECT_NE(result.error().message().find(fmt::format("cannot connect to the agent port at 127.0.0.1:{}", port)), std::string::npos)
+      << result.error().message();
 }
 
 }  // namespace
@@ -201,16 +201,16 @@ TEST(AgentTrial, PlacesItselfWithTheTrainerOnceTheMonitorShowsItsBody) {
   ASSERT_TRUE(trial.on_percept(percepts[k++]).ok());
   EXPECT_EQ(trial.phase(), Phase::awaiting_body);
   for (const std::string& frame : {monitor[0], monitor[1], monitor[2]}) ASSERT_TRUE(trial.on_monitor_frame(frame).ok());
-  Result<CycleOutput> out = trial.on_percept(percepts[k++]);
+  Expected<CycleOutput> out = trial.on_percept(percepts[k++]);
   ASSERT_TRUE(out.ok());
   ASSERT_EQ(out->trainer_frames.size(), 1u);
   EXPECT_EQ(out->trainer_frames[0], "(agent (team Left)(unum 1)(move -13 0 0.4 -90))");
   EXPECT_EQ(trial.phase(), Phase::placing);
   // The recorded server never moves the robot to (-13, 0): the agent gives up with a reason.
-  Result<CycleOutput> last = out;
+  Expected<CycleOutput> last = out;
   for (int i = 0; i <= kPlaceTimeoutCycles + 1 && last.ok(); ++i) last = trial.on_percept(percepts[k++]);
   ASSERT_FALSE(last.ok());
-  EXPECT_NE(last.error().message.find("did not carry out the trainer move to (-13, 0)"), std::string::npos) << last.error().message;
+  EXPECT_NE(last.error().message().find("did not carry out the trainer move to (-13, 0)"), std::string::npos) << last.error().message();
 }
 
 }  // namespace

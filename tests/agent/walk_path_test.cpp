@@ -46,15 +46,15 @@ TEST(AgentWalkFitness, OptionalTermsAddTheirWeightedMeasures) {
 TEST(AgentWalkFitness, TheFitnessTableNamesAKnownKindAndNonNegativeWeights) {
   const std::string genes = "[genes]\nA1 = 1\nA2 = 1\nA3 = 1\nA4 = 1\nA5 = 1\nA6 = 1\nphi1 = 0\nphi2 = 0\nphi3 = 0\n"
                             "phi4 = 0\nphi5 = 0\nphi6 = 0\nC1 = 0\nC2 = 0\nC3 = 0\nC4 = 0\nC5 = 0\nC6 = 0\nT = 0.5\n";
-  const Result<GaitFile> ok = parse_gait_file(genes + "[fitness]\nkind = \"walk\"\nlateral_deviation_weight_per_m = 1.5\n", "p.toml");
-  ASSERT_TRUE(ok.ok()) << ok.error().message;
+  const Expected<GaitFile> ok = parse_gait_file(genes + "[fitness]\nkind = \"walk\"\nlateral_deviation_weight_per_m = 1.5\n", "p.toml");
+  ASSERT_TRUE(ok.ok()) << ok.error().message();
   EXPECT_EQ(ok->fitness.lateral_deviation_weight_per_m, 1.5);
-  const Result<GaitFile> dance = parse_gait_file(genes + "[fitness]\nkind = \"dance\"\n", "p.toml");
+  const Expected<GaitFile> dance = parse_gait_file(genes + "[fitness]\nkind = \"dance\"\n", "p.toml");
   ASSERT_FALSE(dance.ok());
-  EXPECT_EQ(dance.error().message, "p.toml:22: fitness.kind: unknown kind (known: walk)");
-  const Result<GaitFile> negative = parse_gait_file(genes + "[fitness]\nheading_drift_weight_per_rad = -1\n", "p.toml");
+  EXPECT_EQ(dance.error().message(), "p.toml:22: fitness.kind: unknown kind (known: walk)");
+  const Expected<GaitFile> negative = parse_gait_file(genes + "[fitness]\nheading_drift_weight_per_rad = -1\n", "p.toml");
   ASSERT_FALSE(negative.ok());
-  EXPECT_EQ(negative.error().message, "p.toml:22: fitness.heading_drift_weight_per_rad: must be >= 0");
+  EXPECT_EQ(negative.error().message(), "p.toml:22: fitness.heading_drift_weight_per_rad: must be >= 0");
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ namespace {
 
 void check_reader(std::string_view input) {
   const gp::Document doc = gp::parse_sexp(input);
-  if (doc.error() && doc.error()->offset > input.size()) fail("error offset past the frame", input, "");
+  if (doc.error() && *doc.error()->offset() > input.size()) fail("error offset past the frame", input, "");
   for (const gp::Node& n : doc.nodes()) {
     if (n.text.data() < input.data() || n.text.data() + n.text.size() > input.data() + input.size()) {
       fail("node outside the frame", input, n.text);

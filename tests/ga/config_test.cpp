@@ -23,7 +23,7 @@ const GeneSpec& gene(const RunConfig& config, const std::string& name) {
 
 TEST(ga_config, PaperConfigHoldsThePapersSettings) {
   auto config = load_run_config(kPaperConfig);
-  ASSERT_TRUE(config.ok()) << config.error().message;
+  ASSERT_TRUE(config.ok()) << config.error().message();
   EXPECT_EQ(config->ga.population, 100u);
   EXPECT_EQ(config->ga.elite_count, 10u);
   EXPECT_DOUBLE_EQ(config->ga.crossover_fraction, 0.8);
@@ -40,7 +40,7 @@ TEST(ga_config, PaperConfigHoldsThePapersSettings) {
 TEST(ga_config, PaperBoundsAreGaitsTheRobotCanFollow) {
   // Checked against the datasheet here, since ga itself knows no joints.
   auto config = load_run_config(kPaperConfig);
-  ASSERT_TRUE(config.ok()) << config.error().message;
+  ASSERT_TRUE(config.ok()) << config.error().message();
   const double period_min_s = gene(*config, "T").low;
   for (int i = 1; i <= nao::kPaperJointCount; ++i) {
     const nao::PaperJoint& joint = nao::kPaperJoints[i - 1];
@@ -61,14 +61,14 @@ TEST(ga_config, PaperBoundsAreGaitsTheRobotCanFollow) {
 
 std::string error_of(const std::string& text) {
   auto config = parse_run_config(text, "bad.toml");
-  return config.ok() ? std::string("no error") : config.error().message;
+  return config.ok() ? std::string("no error") : std::string(config.error().message());
 }
 
 const std::string kMinimal = "[genes]\nx1 = [0.0, 1.0]\n[trial]\nlength_s = 2.0\n";
 
 TEST(ga_config, MinimalConfigTakesThePaperDefaults) {
   auto config = parse_run_config(kMinimal, "minimal.toml");
-  ASSERT_TRUE(config.ok()) << config.error().message;
+  ASSERT_TRUE(config.ok()) << config.error().message();
   EXPECT_EQ(config->ga.population, 100u);
   EXPECT_EQ(config->evaluation.command, default_evaluation_command());
 }
@@ -97,15 +97,15 @@ TEST(ga_config, AlgorithmNamesAreTheFactorysTable) {
   EXPECT_EQ(algorithm_name_list(), "paper-ga, cmaes, xnes, pso, de");
   for (std::string_view name : algorithm_names()) {
     auto config = parse_run_config("[ga]\npopulation = 6\nalgorithm = \"" + std::string(name) + "\"\n" + kMinimal, "named.toml");
-    ASSERT_TRUE(config.ok()) << name << ": " << config.error().message;
+    ASSERT_TRUE(config.ok()) << name << ": " << config.error().message();
     auto algorithm = make_algorithm(*config);
-    EXPECT_TRUE(algorithm.ok()) << name << ": " << (algorithm.ok() ? "" : algorithm.error().message);
+    EXPECT_TRUE(algorithm.ok()) << name << ": " << (algorithm.ok() ? "" : algorithm.error().message());
   }
   RunConfig unknown = *parse_run_config(kMinimal, "minimal.toml");
   unknown.algorithm = "annealing";
   auto algorithm = make_algorithm(unknown);
   ASSERT_FALSE(algorithm.ok());
-  EXPECT_EQ(algorithm.error().message, "unknown algorithm 'annealing' (known: paper-ga, cmaes, xnes, pso, de)");
+  EXPECT_EQ(algorithm.error().message(), "unknown algorithm 'annealing' (known: paper-ga, cmaes, xnes, pso, de)");
 }
 
 TEST(ga_config, OverridesApplyAndRoundTrip) {
@@ -123,7 +123,7 @@ TEST(ga_config, OverridesApplyAndRoundTrip) {
   EXPECT_EQ(config->seed, 77u);
   RunOverrides bad;
   bad.population = 1;
-  EXPECT_EQ(apply_overrides(*config, bad).error().message, "--population must be at least 2");
+  EXPECT_EQ(apply_overrides(*config, bad).error().message(), "--population must be at least 2");
 }
 
 }  // namespace

@@ -42,7 +42,7 @@ high_deg = 1.0
 
 Family family(std::string_view text = kFamily) {
   auto parsed = parse_family(text, "f.toml");
-  EXPECT_TRUE(parsed.ok()) << parsed.error().message;
+  EXPECT_TRUE(parsed.ok()) << parsed.error().message();
   return *parsed;
 }
 
@@ -98,7 +98,7 @@ TEST(ga_family, RejectLeavesTheGenomeAndSaysWhy) {
 TEST(ga_family, BadFamiliesNameFileLineAndKey) {
   auto error_of = [](std::string text) {
     auto parsed = parse_family(text, "f.toml");
-    return parsed.ok() ? std::string("(no error)") : parsed.error().message;
+    return parsed.ok() ? std::string("(no error)") : std::string(parsed.error().message());
   };
   std::string unknown(kFamily);
   unknown.replace(unknown.find("[\"A1\", \"A2\"]"), 12, "[\"A1\", \"A3\"]");
@@ -123,7 +123,7 @@ const std::string kFastWalk = std::string(GAITFORGE_SOURCE_DIR) + "/configs/ga/f
 
 TEST(ga_family, TheFastWalkConfigTakesGenesAndBoundsFromItsFamily) {
   auto config = load_run_config(kFastWalk);
-  ASSERT_TRUE(config.ok()) << config.error().message;
+  ASSERT_TRUE(config.ok()) << config.error().message();
   ASSERT_TRUE(config->family.has_value());
   EXPECT_EQ(config->family->name, "paper-19");
   EXPECT_EQ(config->genes.size(), 19u);
@@ -144,15 +144,15 @@ TEST(ga_family, AConfigGivesEitherAFamilyOrGenes) {
   const std::string text = "family = \"../families/paper-19.toml\"\n[genes]\nx = [0, 1]\n[trial]\nlength_s = 1.0\n";
   auto both = parse_run_config(text, "c.toml", std::filesystem::path(GAITFORGE_SOURCE_DIR) / "configs" / "ga");
   ASSERT_FALSE(both.ok());
-  EXPECT_EQ(both.error().message,
+  EXPECT_EQ(both.error().message(),
             "c.toml:2:1: key 'genes': the family names the genes and their bounds; give one of family and [genes]");
   auto absent = parse_run_config("family = \"none.toml\"\n[trial]\nlength_s = 1.0\n", "c.toml", "/nonexistent");
   ASSERT_FALSE(absent.ok());
-  EXPECT_EQ(absent.error().message, "c.toml:1:10: key 'family': /nonexistent/none.toml: cannot read the gait family file");
+  EXPECT_EQ(absent.error().message(), "c.toml:1:10: key 'family': /nonexistent/none.toml: cannot read the gait family file");
   auto weight = parse_run_config("family = \"../families/paper-19.toml\"\n[trial]\nlength_s = 1.0\n[fitness]\nkind = \"turn\"\n",
                                  "c.toml", std::filesystem::path(GAITFORGE_SOURCE_DIR) / "configs" / "ga");
   ASSERT_FALSE(weight.ok());
-  EXPECT_EQ(weight.error().message, "c.toml:5:8: key 'fitness.kind': must be one of: walk");
+  EXPECT_EQ(weight.error().message(), "c.toml:5:8: key 'fitness.kind': must be one of: walk");
 }
 
 }  // namespace

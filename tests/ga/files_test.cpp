@@ -32,13 +32,13 @@ TEST(ga_fitness_file, ReadsTheContractTheShortFormAndABareNumber) {
 
 TEST(ga_fitness_file, MissingGarbageAndNanAreFailures) {
   TempDir dir;
-  EXPECT_EQ(read_fitness_file(dir.path() / "none.toml").error().message, "no fitness file none.toml");
-  EXPECT_EQ(fitness_of("fitness = nan\n").error().message, "fitness is nan");
-  EXPECT_EQ(fitness_of("fitness = inf\n").error().message, "fitness is inf");
-  EXPECT_EQ(fitness_of("speed = 1.0\n").error().message, "fitness file has no 'fitness' key");
-  EXPECT_EQ(fitness_of("fitness = \"good\"\n").error().message, "fitness file: 'fitness' is not a number");
+  EXPECT_EQ(read_fitness_file(dir.path() / "none.toml").error().message(), "no fitness file none.toml");
+  EXPECT_EQ(fitness_of("fitness = nan\n").error().message(), "fitness is nan");
+  EXPECT_EQ(fitness_of("fitness = inf\n").error().message(), "fitness is inf");
+  EXPECT_EQ(fitness_of("speed = 1.0\n").error().message(), "fitness file has no 'fitness' key");
+  EXPECT_EQ(fitness_of("fitness = \"good\"\n").error().message(), "fitness file: 'fitness' is not a number");
   EXPECT_FALSE(fitness_of("").ok());
-  EXPECT_NE(fitness_of("fitness = = banana").error().message.find("neither a number nor TOML"), std::string::npos);
+  EXPECT_NE(fitness_of("fitness = = banana").error().message().find("neither a number nor TOML"), std::string::npos);
 }
 
 TEST(ga_number_text, DoublesRoundTripExactlyAndReadAsTomlFloats) {
@@ -81,13 +81,13 @@ TEST(ga_journal, AppendsReopensAndDropsACutLine) {
   const std::filesystem::path file = dir.path() / "evaluations.csv";
   {
     auto journal = Journal::open(file, genes);
-    ASSERT_TRUE(journal.ok()) << journal.error().message;
+    ASSERT_TRUE(journal.ok()) << journal.error().message();
     ASSERT_TRUE(journal->append({0, 3, {0.1, 0.7}, 1.5, 1, false, ""}).ok());
     ASSERT_TRUE(journal->append({1, 4, {0.2, 0.3}, 1000.0, 2, true, "timed out, after 1 s"}).ok());
   }
   std::ofstream(file, std::ios::app) << "2,5,ok,1,0.5,0.1";  // a kill mid-write
   auto journal = Journal::open(file, genes);
-  ASSERT_TRUE(journal.ok()) << journal.error().message;
+  ASSERT_TRUE(journal.ok()) << journal.error().message();
   ASSERT_EQ(journal->entries().size(), 2u);
   EXPECT_EQ(journal->entries()[0].genes, (Genome{0.1, 0.7}));
   EXPECT_EQ(journal->entries()[1].individual, 4u);
@@ -95,7 +95,7 @@ TEST(ga_journal, AppendsReopensAndDropsACutLine) {
   EXPECT_EQ(journal->entries()[1].reason, "timed out; after 1 s");
   ASSERT_TRUE(journal->append({2, 5, {0.5, 0.5}, 0.25, 1, false, ""}).ok());
   auto again = Journal::open(file, genes);
-  ASSERT_TRUE(again.ok()) << again.error().message;
+  ASSERT_TRUE(again.ok()) << again.error().message();
   EXPECT_EQ(again->entries().size(), 3u);
 }
 

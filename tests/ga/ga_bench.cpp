@@ -18,7 +18,7 @@ const std::string kBin = GAITFORGE_BIN_DIR;
 
 RunConfig paper_config() {
   auto config = load_run_config(std::string(GAITFORGE_SOURCE_DIR) + "/configs/ga/paper.toml");
-  if (!config) throw std::runtime_error(config.error().message);
+  if (!config) throw std::runtime_error(std::string(config.error().message()));
   return *config;
 }
 

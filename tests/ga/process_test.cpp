@@ -26,7 +26,7 @@ ExitStatus wait_for(ChildProcess& child) {
 
 ChildProcess spawn_shell(const std::string& script, bool own_group, const std::filesystem::path& output = {}) {
   auto child = ChildProcess::spawn({{"/bin/sh", "-c", script}, {}, output, false, own_group});
-  EXPECT_TRUE(child.ok()) << child.error().message;
+  EXPECT_TRUE(child.ok()) << child.error().message();
   return std::move(*child);
 }
 
@@ -39,7 +39,7 @@ TEST(ga_process, ReportsExitCodesSignalsAndExecFailures) {
   EXPECT_FALSE(segv.success());
   auto missing = ChildProcess::spawn({{"/nonexistent/program"}, {}, {}, false, true});
   ASSERT_FALSE(missing.ok());
-  EXPECT_EQ(missing.error().message, "cannot run '/nonexistent/program': No such file or directory");
+  EXPECT_EQ(missing.error().message(), "cannot run '/nonexistent/program': No such file or directory");
 }
 
 TEST(ga_process, OutputGoesToTheLogInTheWorkingFolder) {

@@ -31,7 +31,7 @@ TEST(ga_program_copies, ProgramsGoneMidRunFailNoEvaluationAndResumeKeepsTheRunsC
                                       std::string(GAITFORGE_SOURCE_DIR) + "/configs/ga/paper.toml", "--out", run.string(),
                                       "--population", "8", "--generations", "3", "--trial", "0.3", "--workers", "2"},
                                      {}, log, false, true});
-  ASSERT_TRUE(evolve.ok()) << evolve.error().message;
+  ASSERT_TRUE(evolve.ok()) << evolve.error().message();
 
   // Once the first evaluation is in, the originals go: the trial deleted, the server and agent
   // replaced by files that cannot run (what a linker leaves while it writes: "Permission denied").

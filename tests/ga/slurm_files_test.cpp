@@ -19,7 +19,7 @@ TEST(ga_slurm_config, ReadsTheSlurmTable) {
                            "[slurm]\npartition = \"short\"\ntime_limit_min = 7\ncpus_per_task = 2\nevaluations_per_task = 12\n"
                            "sbatch_options = [\"--account=lab\", \"--qos=fast\"]\npoll_s = 0.25\n";
   auto config = parse_run_config(text, "run.toml");
-  ASSERT_TRUE(config.ok()) << config.error().message;
+  ASSERT_TRUE(config.ok()) << config.error().message();
   EXPECT_EQ(config->slurm.partition, "short");
   EXPECT_EQ(config->slurm.time_limit_min, 7u);
   EXPECT_EQ(config->slurm.cpus_per_task, 2u);
@@ -31,15 +31,15 @@ TEST(ga_slurm_config, ReadsTheSlurmTable) {
 TEST(ga_slurm_config, NamesTheFileLineAndKeyOfABadEntry) {
   auto unknown = parse_run_config(std::string(kMinimal) + "[slurm]\nnodes = 3\n", "run.toml");
   ASSERT_FALSE(unknown.ok());
-  EXPECT_EQ(unknown.error().message, "run.toml:6:1: key 'slurm.nodes': unknown key");
+  EXPECT_EQ(unknown.error().message(), "run.toml:6:1: key 'slurm.nodes': unknown key");
   auto zero = parse_run_config(std::string(kMinimal) + "[slurm]\nevaluations_per_task = 0\n", "run.toml");
   ASSERT_FALSE(zero.ok());
-  EXPECT_NE(zero.error().message.find("run.toml:6:24: key 'slurm.evaluations_per_task': must be within [1,"), std::string::npos)
-      << zero.error().message;
+  EXPECT_NE(zero.error().message().find("run.toml:6:24: key 'slurm.evaluations_per_task': must be within [1,"), std::string::npos)
+      << zero.error().message();
   auto options = parse_run_config(std::string(kMinimal) + "[slurm]\nsbatch_options = \"--account=lab\"\n", "run.toml");
   ASSERT_FALSE(options.ok());
-  EXPECT_NE(options.error().message.find("key 'slurm.sbatch_options': must be an array of strings"), std::string::npos)
-      << options.error().message;
+  EXPECT_NE(options.error().message().find("key 'slurm.sbatch_options': must be an array of strings"), std::string::npos)
+      << options.error().message();
 }
 
 TEST(ga_slurm_queue, ReadsSqueueLinesAndTellsActiveStates) {
@@ -77,7 +77,7 @@ TEST(ga_slurm_files, ManifestRoundTripsAndSharesTheEvaluations) {
   }
   write_text(dir.path() / "m.toml", manifest_text(manifest));
   auto read = load_manifest(dir.path() / "m.toml");
-  ASSERT_TRUE(read.ok()) << read.error().message;
+  ASSERT_TRUE(read.ok()) << read.error().message();
   EXPECT_EQ(read->policy.workers, 2u);
   EXPECT_EQ(read->policy.timeout_s, 0.5);
   EXPECT_EQ(read->policy.retries, 1);

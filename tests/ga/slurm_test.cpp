@@ -117,7 +117,7 @@ TEST(ga_slurm, ATaskCancelledMidRunIsResubmitted) {
 
   const auto run = dir.path() / "slurm";
   auto coordinator = ChildProcess::spawn({slurm_command(config, run), {}, dir.path() / "slurm.log", false, false});
-  ASSERT_TRUE(coordinator.ok()) << coordinator.error().message;
+  ASSERT_TRUE(coordinator.ok()) << coordinator.error().message();
   // The first task, once its batch step has opened its log: a task cancelled while slurmctld
   // still launches it can run to the end all the same.
   const auto first_task_log = run / "slurm" / "submission-001-0.log";
@@ -184,7 +184,7 @@ TEST(ga_slurm, CtrlCCancelsEveryJobLeavesNoProcessAndResumesLocally) {
 
   const auto run = dir.path() / "slurm";
   auto coordinator = ChildProcess::spawn({slurm_command(config, run), {}, dir.path() / "slurm.log", false, false});
-  ASSERT_TRUE(coordinator.ok()) << coordinator.error().message;
+  ASSERT_TRUE(coordinator.ok()) << coordinator.error().message();
   const auto deadline = Clock::now() + std::chrono::seconds(30);
   while (read_lines(run / "evaluations.csv").size() < 2 && Clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));

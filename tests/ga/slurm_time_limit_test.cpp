@@ -64,7 +64,7 @@ TEST(ga_slurm_time_limit, AStuckTaskHitsItsSlurmTimeLimitIsResubmittedThenScored
   const auto run = dir.path() / "slurm";
   auto coordinator = ChildProcess::spawn(
       {{evolve_program(), "--config", config.string(), "--out", run.string(), "--executor", "slurm"}, {}, dir.path() / "slurm.log", false, false});
-  ASSERT_TRUE(coordinator.ok()) << coordinator.error().message;
+  ASSERT_TRUE(coordinator.ok()) << coordinator.error().message();
 
   const auto stuck = run / kStuck;
   for (std::size_t submission = 1; submission <= 2; ++submission) {

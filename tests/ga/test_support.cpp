@@ -26,7 +26,7 @@ ProgramRun run_program(const std::vector<std::string>& argv, const std::filesyst
   auto child = ChildProcess::spawn({argv, {}, output, false, true});
   if (!child) {
     run.exit.code = 127;
-    run.output = child.error().message;
+    run.output = child.error().message();
     return run;
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);

@@ -21,16 +21,16 @@ TEST(protocol_bad_frames, StrayCloseKeepsEarlierCommands) {
   ASSERT_EQ(c.commands.size(), 2u);
   EXPECT_EQ(hinge(c, 1)->velocity_rad_s, 2.0);
   ASSERT_TRUE(c.error);
-  EXPECT_EQ(c.error->offset, 14u);
-  EXPECT_EQ(c.error->reason, "unbalanced ')'");
+  EXPECT_EQ(c.error->offset(), 14u);
+  EXPECT_EQ(c.error->message(), "unbalanced ')'");
 }
 
 TEST(protocol_bad_frames, UnclosedListDropsOnlyTheTail) {
   const AgentCommands c = parse_agent_commands("(he1 1)(syn)(he2 (2");
   ASSERT_EQ(c.commands.size(), 2u);
   ASSERT_TRUE(c.error);
-  EXPECT_EQ(c.error->offset, 12u);
-  EXPECT_EQ(c.error->reason, "unclosed '('");
+  EXPECT_EQ(c.error->offset(), 12u);
+  EXPECT_EQ(c.error->message(), "unclosed '('");
 }
 
 TEST(protocol_bad_frames, TruncatedPayloadIsAnUnclosedList) {
@@ -38,8 +38,8 @@ TEST(protocol_bad_frames, TruncatedPayloadIsAnUnclosedList) {
   Percept p;
   const Status s = parse_percept(std::string_view(full).substr(0, full.size() - 3), p);
   ASSERT_FALSE(s.ok());
-  EXPECT_EQ(s.error().reason, "unclosed '('");
-  EXPECT_EQ(s.error().offset, 17u);
+  EXPECT_EQ(s.error().message(), "unclosed '('");
+  EXPECT_EQ(s.error().offset(), 17u);
   EXPECT_EQ(p.time_s, 0.82);
   EXPECT_FALSE(p.game_state);
 }
@@ -49,8 +49,8 @@ TEST(protocol_bad_frames, NulEndsTheFrame) {
   const AgentCommands c = parse_agent_commands(frame);
   ASSERT_EQ(c.commands.size(), 1u);
   ASSERT_TRUE(c.error);
-  EXPECT_EQ(c.error->offset, 11u);
-  EXPECT_EQ(c.error->reason, "NUL byte");
+  EXPECT_EQ(c.error->offset(), 11u);
+  EXPECT_EQ(c.error->message(), "NUL byte");
 }
 
 TEST(protocol_bad_frames, HugeLengthPrefixIsAnErrorNotAnAllocation) {
@@ -66,8 +66,8 @@ TEST(protocol_bad_frames, DeepNestingStopsAtTheDepthLimit) {
   const AgentCommands c = parse_agent_commands(frame);
   ASSERT_EQ(c.commands.size(), 1u);
   ASSERT_TRUE(c.error);
-  EXPECT_EQ(c.error->reason, "nesting too deep");
-  EXPECT_EQ(c.error->offset, 5u + SexpLimits{}.max_depth);
+  EXPECT_EQ(c.error->message(), "nesting too deep");
+  EXPECT_EQ(c.error->offset(), 5u + SexpLimits{}.max_depth);
   EXPECT_FALSE(parse_percept(frame).ok());
   EXPECT_FALSE(parse_monitor_frame(frame).ok());
   EXPECT_TRUE(parse_trainer_commands(frame).error);
@@ -83,7 +83,7 @@ TEST(protocol_bad_frames, NonNumericNumbersReadAsZeroOrFailStrictly) {
   const AgentCommands strict = parse_agent_commands("(he1 abc)(he2 1)", {NumberMode::strict, {}});
   ASSERT_EQ(strict.commands.size(), 1u);
   ASSERT_EQ(strict.warnings.size(), 1u);
-  EXPECT_EQ(strict.warnings[0].offset, 0u);
+  EXPECT_EQ(strict.warnings[0].offset(), 0u);
 
   EXPECT_FALSE(parse_percept("(time (now x))").ok());
   EXPECT_EQ(parse_percept("(time (now x))", {NumberMode::lenient, {}})->time_s, 0.0);
@@ -134,14 +134,14 @@ TEST(protocol_bad_frames, OtherMalformedBytes) {
   for (const Case& c : cases) {
     const Document doc = parse_sexp(c.frame);
     ASSERT_TRUE(doc.error()) << c.frame;
-    EXPECT_EQ(doc.error()->offset, c.offset) << c.frame;
-    EXPECT_EQ(doc.error()->reason, c.reason) << c.frame;
+    EXPECT_EQ(doc.error()->offset(), c.offset) << c.frame;
+    EXPECT_EQ(doc.error()->message(), c.reason) << c.frame;
     EXPECT_EQ(doc.root_count(), c.complete) << c.frame;
   }
 }
 
 TEST(protocol_bad_frames, TypedParsersRejectMalformedKnownPredicates) {
-  EXPECT_EQ(parse_percept("(time (now 1))(HJ (n hj1))").error().offset, 14u);
+  EXPECT_EQ(parse_percept("(time (now 1))(HJ (n hj1))").error().offset(), 14u);
   EXPECT_FALSE(parse_percept("(See (B (pol 1 2)))").ok());
   EXPECT_FALSE(parse_monitor_frame("((time 0))(RSG 0 1)((nd TRF (SLT 1 2 3)))").ok());
   EXPECT_FALSE(parse_monitor_frame("((time 0))(XYZ 0 1)(())").ok());

@@ -35,7 +35,7 @@ TEST(protocol_effector, RoundTripOfEveryCommandKind) {
   const AgentCommands back = parse_agent_commands(wire);
   EXPECT_FALSE(back.error);
   ASSERT_EQ(back.warnings.size(), 1u);  // the unknown kick
-  EXPECT_EQ(back.warnings[0].reason, "unknown command");
+  EXPECT_EQ(back.warnings[0].message(), "unknown command");
   EXPECT_EQ(back.commands, commands);
 }
 
@@ -71,7 +71,7 @@ TEST(protocol_effector, MissingParametersAreWarningsAndTheCommandIsDropped) {
   const AgentCommands c = parse_agent_commands("(he1)(beam 1 2)(say)(scene)(say (x))(he2 (1))(syn)");
   ASSERT_EQ(c.commands.size(), 1u);
   EXPECT_EQ(c.warnings.size(), 6u);
-  EXPECT_EQ(c.warnings[1].offset, 5u);
+  EXPECT_EQ(c.warnings[1].offset(), 5u);
 }
 
 }  // namespace

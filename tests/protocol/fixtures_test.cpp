@@ -37,7 +37,7 @@ TEST(protocol_fixtures, EveryPerceptParsesAndWritesBackIdentically) {
     for (std::size_t i = 0; i < lines.size(); ++i) {
       const std::string& line = lines[i];
       const Status s = parse_percept(line, p);
-      ASSERT_TRUE(s.ok()) << name << ":" << i + 1 << " " << s.error().reason << " at " << s.error().offset;
+      ASSERT_TRUE(s.ok()) << name << ":" << i + 1 << " " << s.error().message() << " at " << *s.error().offset();
       EXPECT_TRUE(p.unknown.empty()) << name << ":" << i + 1;
       wire.clear();
       write_percept(p, wire);
@@ -173,13 +173,13 @@ TEST(protocol_fixtures, EveryMonitorFrameParsesWritesBackAndBuildsTheScene) {
   MonitorScene scene;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const auto frame = parse_monitor_frame(lines[i]);
-    ASSERT_TRUE(frame.ok()) << "monitor.txt:" << i + 1 << " " << frame.error().reason << " at " << frame.error().offset;
+    ASSERT_TRUE(frame.ok()) << "monitor.txt:" << i + 1 << " " << frame.error().message() << " at " << *frame.error().offset();
     EXPECT_EQ(frame->kind, i < 3 ? MonitorFrameKind::full : MonitorFrameKind::delta);
     std::string wire;
     write_monitor_frame(*frame, wire);
     ASSERT_EQ(wire, lines[i]) << "monitor.txt:" << i + 1;
     const Status applied = scene.apply(*frame);
-    ASSERT_TRUE(applied.ok()) << "monitor.txt:" << i + 1 << " " << applied.error().reason;
+    ASSERT_TRUE(applied.ok()) << "monitor.txt:" << i + 1 << " " << applied.error().message();
     if (i == 1) {
       EXPECT_TRUE(find_agents(scene).empty());  // before init: matNum, matTeam
     }

@@ -51,7 +51,7 @@ TEST(protocol_framing, FrameAtTheLimitPassesOneByteMoreFails) {
   decoder.feed(framed({std::string(17, 'b')}));
   EXPECT_TRUE(drain(decoder).empty());
   ASSERT_TRUE(decoder.failed());
-  EXPECT_EQ(decoder.error().offset, 20u);  // the second prefix starts after 4 + 16 bytes
+  EXPECT_EQ(decoder.error().offset(), 20u);  // the second prefix starts after 4 + 16 bytes
 }
 
 TEST(protocol_framing, HugePrefixFailsWithoutWaitingOrAllocating) {
@@ -59,7 +59,7 @@ TEST(protocol_framing, HugePrefixFailsWithoutWaitingOrAllocating) {
   decoder.feed(std::string("\x80\x00\x00\x00", 4));  // 2 GiB
   EXPECT_FALSE(decoder.next().has_value());
   ASSERT_TRUE(decoder.failed());
-  EXPECT_EQ(decoder.error().offset, 0u);
+  EXPECT_EQ(decoder.error().offset(), 0u);
   EXPECT_EQ(decoder.buffered_bytes(), 0u);
   decoder.feed(framed({"(syn)"}));  // a failed stream stays failed
   EXPECT_FALSE(decoder.next().has_value());

@@ -85,7 +85,7 @@ TEST(protocol_monitor, FullFrameRoundTrip) {
                       "(sMat matSelect))"),
             std::string::npos);
   const auto back = parse_monitor_frame(wire);
-  ASSERT_TRUE(back.ok()) << back.error().reason << " at " << back.error().offset;
+  ASSERT_TRUE(back.ok()) << back.error().message() << " at " << *back.error().offset();
   EXPECT_EQ(*back, f);
 }
 
@@ -172,7 +172,7 @@ TEST(protocol_monitor, SceneAppliesFullThenDeltaAndFindsAgentBallAndBodies) {
   wrong.nodes[2].children.pop_back();
   const Status s = scene.apply(wrong);
   ASSERT_FALSE(s.ok());
-  EXPECT_EQ(s.error().reason, "delta child count differs from the scene");
+  EXPECT_EQ(s.error().message(), "delta child count differs from the scene");
   EXPECT_EQ(translation(robot_meshes(scene, agents[0])[0].mesh_world), (std::array<double, 3>{-2, 1, 0.36}));
 }
 

@@ -52,7 +52,7 @@ TEST(protocol_percept, RoundTripKeepsEveryField) {
   std::string wire;
   write_percept(p, wire);
   const auto back = parse_percept(wire);
-  ASSERT_TRUE(back.ok()) << back.error().reason << " at " << back.error().offset;
+  ASSERT_TRUE(back.ok()) << back.error().message() << " at " << *back.error().offset();
   EXPECT_EQ(back->time_s, p.time_s);
   EXPECT_EQ(back->game_state->unum, 7);
   EXPECT_EQ(back->game_state->team, "right");

@@ -95,8 +95,8 @@ TEST(protocol_sexp, DepthLimitIsConfigurable) {
   EXPECT_FALSE(parse_sexp("((((x))))", SexpLimits{4}).error());
   const Document doc = parse_sexp("(ok)((((x))))", SexpLimits{3});
   ASSERT_TRUE(doc.error());
-  EXPECT_EQ(doc.error()->offset, 7u);
-  EXPECT_EQ(doc.error()->reason, "nesting too deep");
+  EXPECT_EQ(doc.error()->offset(), 7u);
+  EXPECT_EQ(doc.error()->message(), "nesting too deep");
   EXPECT_EQ(heads(doc), std::vector<std::string>{"ok"});
 }
 

@@ -60,7 +60,7 @@ struct Monitor {
     EXPECT_TRUE(frame.ok()) << payload->substr(0, 200);
     if (!frame.ok()) return false;
     if (kind != nullptr) *kind = frame->kind;
-    const protocol::Status applied = scene.apply(*frame);
+    const Status applied = scene.apply(*frame);
     EXPECT_TRUE(applied.ok()) << "delta does not match the last full tree";
     return applied.ok();
   }
@@ -414,8 +414,8 @@ TEST(ServerMonitorLog, AnUnwritableLogFileIsAnErrorNamingIt) {
   Settings settings = test_settings();
   settings.monitor_log.path = "/nonexistent-dir/game.log";
   auto created = Server::create(settings);
-  ASSERT_TRUE(std::holds_alternative<std::string>(created));
-  EXPECT_NE(std::get<std::string>(created).find("/nonexistent-dir/game.log"), std::string::npos);
+  ASSERT_FALSE(created.ok());
+  EXPECT_NE(created.error().message().find("/nonexistent-dir/game.log"), std::string::npos);
 }
 
 }  // namespace

@@ -98,8 +98,8 @@ bool TcpClient::wait_closed(std::chrono::milliseconds timeout) {
 
 RunningServer::RunningServer(Settings settings) {
   auto created = Server::create(settings);
-  if (auto* message = std::get_if<std::string>(&created)) throw std::runtime_error(*message);
-  server_ = std::move(std::get<std::unique_ptr<Server>>(created));
+  if (!created) throw std::runtime_error(std::string(created.error().message()));
+  server_ = std::move(created).value();
   agent_port_ = server_->agent_port();
   monitor_port_ = server_->monitor_port();
   thread_ = std::thread([this] { server_->run(false); });

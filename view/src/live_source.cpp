@@ -89,15 +89,15 @@ void LiveSource::on_read(boost::system::error_code error, std::size_t bytes) {
   while (auto payload = decoder_.next()) {
     auto frame = protocol::parse_monitor_frame(*payload);
     if (!frame.ok()) {
-      spdlog::warn("monitor frame {}: {} at byte {}; frame skipped", frames_ + 1, frame.error().reason,
-                   frame.error().offset);
+      spdlog::warn("monitor frame {}: {} at byte {}; frame skipped", frames_ + 1, frame.error().message(),
+                   *frame.error().offset());
       request_full_state();
       continue;
     }
-    if (const protocol::Status applied = scene_.apply(*frame); !applied.ok()) {
+    if (const Status applied = scene_.apply(*frame); !applied.ok()) {
       // A delta that does not fit the tree: ask for a full state, as RoboViz does on kick-off.
-      spdlog::warn("monitor frame {}: {} (node {}); asking for a full state", frames_ + 1, applied.error().reason,
-                   applied.error().offset);
+      spdlog::warn("monitor frame {}: {} (node {}); asking for a full state", frames_ + 1, applied.error().message(),
+                   *applied.error().offset());
       request_full_state();
       continue;
     }

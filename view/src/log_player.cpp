@@ -91,11 +91,11 @@ void LogPlayer::command(std::string_view text) {
 
 void LogPlayer::go_to(std::size_t line) {
   const bool forward = scene_.has_scene() && line > line_ && line - line_ <= kMaxStepLines;
-  protocol::Status done;
+  Status done;
   if (forward) {
     for (std::size_t next = line_ + 1; next <= line && done.ok(); ++next) {
       auto frame = log_.frame(next);
-      done = frame.ok() ? scene_.apply(*frame) : protocol::Status(frame.error());
+      done = frame.ok() ? scene_.apply(*frame) : Status(frame.error());
       ++state_.stats().source_frames;
     }
   } else if (line != line_ || !scene_.has_scene()) {
@@ -104,7 +104,7 @@ void LogPlayer::go_to(std::size_t line) {
   }
   if (!done.ok()) {
     // The file was checked when opened; it changed since.
-    spdlog::error("{}: line {}: {}; replay paused", log_.path(), line + 1, done.error().reason);
+    spdlog::error("{}: line {}: {}; replay paused", log_.path(), line + 1, done.error().message());
     status_.playing = false;
     status_.message = "the log file changed while playing it";
     publish_status();

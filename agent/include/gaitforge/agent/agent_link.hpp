@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "gaitforge/agent/result.hpp"
+#include "gaitforge/error/expected.hpp"
 #include "gaitforge/agent/stop_signal.hpp"
 #include "gaitforge/agent/trial.hpp"
 
@@ -29,7 +29,7 @@ struct LinkTimeouts {
 // cannot connect, the server closed a connection, no percept within the timeout, a bad frame,
 // a signal caught by `stop` (then at once, whatever the link waited for), or the trial's own
 // errors (refused init ...).
-Result<bool> run_trial(Trial& trial, const ServerAddress& address, const LinkTimeouts& timeouts = {},
+Status run_trial(Trial& trial, const ServerAddress& address, const LinkTimeouts& timeouts = {},
                        StopSignal* stop = nullptr);
 
 }  // namespace gaitforge::agent

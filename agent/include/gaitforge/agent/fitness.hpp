@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "gaitforge/agent/result.hpp"
+#include "gaitforge/error/expected.hpp"
 
 namespace gaitforge::agent {
 
@@ -69,6 +69,6 @@ double paper_fitness(double d_ball_m, double theta_rad_s, bool fell, double fall
 double walk_fitness(const TrialOutcome& outcome, const FitnessSettings& settings, double fall_penalty);
 
 // TOML, written to a temporary file beside `path` and renamed over it.
-Result<bool> write_fitness_file(const std::filesystem::path& path, const TrialOutcome& outcome);
+Status write_fitness_file(const std::filesystem::path& path, const TrialOutcome& outcome);
 
 }  // namespace gaitforge::agent

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "gaitforge/agent/fourier_gait.hpp"
-#include "gaitforge/agent/result.hpp"
+#include "gaitforge/error/expected.hpp"
 #include "gaitforge/nao/joints.hpp"
 
 namespace gaitforge::agent {
@@ -58,12 +58,12 @@ struct GaitFamily {
 const GaitFamily& paper_family();
 
 // `source_name` names the text in error messages (normally its path).
-Result<GaitFamily> parse_gait_family(std::string_view text, std::string_view source_name);
-Result<GaitFamily> load_gait_family(const std::filesystem::path& path);
+Expected<GaitFamily> parse_gait_family(std::string_view text, std::string_view source_name);
+Expected<GaitFamily> load_gait_family(const std::filesystem::path& path);
 
 // The gait of `genes` (one value per family gene, in order). Errors: a count that does not match,
 // a period that is not > 0.
-Result<FourierGait> decode(const GaitFamily& family, std::span<const double> genes);
+Expected<FourierGait> decode(const GaitFamily& family, std::span<const double> genes);
 
 std::size_t gene_index(const GaitFamily& family, std::string_view name);  // genes.size() if absent
 

@@ -9,7 +9,7 @@
 
 #include "gaitforge/agent/fitness.hpp"
 #include "gaitforge/agent/fourier_gait.hpp"
-#include "gaitforge/agent/result.hpp"
+#include "gaitforge/error/expected.hpp"
 
 namespace gaitforge::agent {
 
@@ -41,8 +41,8 @@ struct GaitFile {
 
 // `source_name` names the text in error messages (normally its path); a relative `family` path
 // is read from `base_dir`.
-Result<GaitFile> parse_gait_file(std::string_view text, std::string_view source_name,
+Expected<GaitFile> parse_gait_file(std::string_view text, std::string_view source_name,
                                  const std::filesystem::path& base_dir = ".");
-Result<GaitFile> load_gait_file(const std::filesystem::path& path);
+Expected<GaitFile> load_gait_file(const std::filesystem::path& path);
 
 }  // namespace gaitforge::agent

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "gaitforge/agent/ground_truth.hpp"
-#include "gaitforge/agent/result.hpp"
+#include "gaitforge/error/expected.hpp"
 #include "gaitforge/protocol/monitor.hpp"
 
 namespace gaitforge::agent {
@@ -21,7 +21,7 @@ class GroundTruthTracker {
 
   // Applies one monitor frame. A frame that does not parse or apply is an error naming the
   // byte offset (parse) or node index (apply); the previous scene stays.
-  Result<bool> apply(std::string_view frame);
+  Status apply(std::string_view frame);
 
   // The robot (side, unum) and the ball as the scene shows them now.
   GroundTruth read(protocol::FieldSide side, int unum);

@@ -11,7 +11,7 @@
 
 #include "gaitforge/agent/ground_truth.hpp"
 #include "gaitforge/agent/joint_angles.hpp"
-#include "gaitforge/agent/result.hpp"
+#include "gaitforge/error/expected.hpp"
 
 namespace gaitforge::agent {
 
@@ -28,13 +28,13 @@ struct TraceRow {
 
 class TraceWriter {
  public:
-  static Result<TraceWriter> open(const std::filesystem::path& path, int robot_type);
+  static Expected<TraceWriter> open(const std::filesystem::path& path, int robot_type);
   TraceWriter(TraceWriter&&) = default;
   TraceWriter& operator=(TraceWriter&&) = default;
 
   void write(const TraceRow& row);
   // Flushes; an error names the file.
-  Result<bool> close();
+  Status close();
 
  private:
   TraceWriter(std::filesystem::path path, std::ofstream out, int robot_type);

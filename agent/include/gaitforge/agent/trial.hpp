@@ -16,7 +16,7 @@
 #include "gaitforge/agent/ground_truth_tracker.hpp"
 #include "gaitforge/agent/joint_controller.hpp"
 #include "gaitforge/agent/motion_plan.hpp"
-#include "gaitforge/agent/result.hpp"
+#include "gaitforge/error/expected.hpp"
 #include "gaitforge/agent/trace_writer.hpp"
 #include "gaitforge/agent/walk_path.hpp"
 #include "gaitforge/protocol/percept.hpp"
@@ -60,9 +60,9 @@ class Trial {
 
   // One percept frame in, this cycle's commands out. Errors: a percept that does not parse, a
   // refused init, a robot the monitor never shows, a move the server never carries out.
-  Result<CycleOutput> on_percept(std::string_view frame);
+  Expected<CycleOutput> on_percept(std::string_view frame);
   // One monitor frame; an error names the frame.
-  Result<bool> on_monitor_frame(std::string_view frame);
+  Status on_monitor_frame(std::string_view frame);
 
   void set_trace(TraceWriter* trace) { trace_ = trace; }
 
@@ -81,7 +81,7 @@ class Trial {
 
  private:
   void read_percept();
-  Result<bool> advance(CycleOutput& out);
+  Status advance(CycleOutput& out);
   void start_motion();
   void start_gait(CycleOutput& out);
   bool fallen() const;

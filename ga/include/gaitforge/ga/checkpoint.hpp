@@ -8,7 +8,7 @@
 
 #include <toml++/toml.h>
 
-#include "gaitforge/ga/expected.hpp"
+#include "gaitforge/error/expected.hpp"
 #include "gaitforge/ga/genome.hpp"
 
 namespace gaitforge::ga {

@@ -11,7 +11,7 @@
 
 #include <toml++/toml.h>
 
-#include "gaitforge/ga/expected.hpp"
+#include "gaitforge/error/expected.hpp"
 #include "gaitforge/ga/family.hpp"
 #include "gaitforge/ga/genome.hpp"
 #include "gaitforge/ga/paper_ga.hpp"

@@ -13,7 +13,7 @@
 
 #include <toml++/toml.h>
 
-#include "gaitforge/ga/expected.hpp"
+#include "gaitforge/error/expected.hpp"
 #include "gaitforge/ga/genome.hpp"
 
 namespace gaitforge::ga {

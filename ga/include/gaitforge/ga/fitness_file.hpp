@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "gaitforge/ga/expected.hpp"
+#include "gaitforge/error/expected.hpp"
 
 namespace gaitforge::ga {
 

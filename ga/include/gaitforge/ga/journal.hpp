@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "gaitforge/ga/expected.hpp"
+#include "gaitforge/error/expected.hpp"
 #include "gaitforge/ga/genome.hpp"
 
 namespace gaitforge::ga {

@@ -10,7 +10,7 @@
 #include <toml++/toml.h>
 
 #include "gaitforge/ga/config.hpp"
-#include "gaitforge/ga/expected.hpp"
+#include "gaitforge/error/expected.hpp"
 #include "gaitforge/ga/genome.hpp"
 
 namespace gaitforge::ga {

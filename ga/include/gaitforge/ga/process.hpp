@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "gaitforge/ga/expected.hpp"
+#include "gaitforge/error/expected.hpp"
 
 namespace gaitforge::ga {
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "gaitforge/ga/expected.hpp"
+#include "gaitforge/error/expected.hpp"
 
 namespace gaitforge::ga {
 

@@ -10,7 +10,7 @@
 
 #include <toml++/toml.h>
 
-#include "gaitforge/ga/expected.hpp"
+#include "gaitforge/error/expected.hpp"
 #include "gaitforge/ga/genome.hpp"
 #include "gaitforge/ga/progress.hpp"
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "gaitforge/ga/expected.hpp"
+#include "gaitforge/error/expected.hpp"
 
 namespace gaitforge::ga {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "gaitforge/ga/executor.hpp"
-#include "gaitforge/ga/expected.hpp"
+#include "gaitforge/error/expected.hpp"
 #include "gaitforge/ga/local_executor.hpp"
 
 namespace gaitforge::ga {

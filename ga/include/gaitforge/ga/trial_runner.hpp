@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <functional>
 
-#include "gaitforge/ga/expected.hpp"
+#include "gaitforge/error/expected.hpp"
 
 namespace gaitforge::ga {
 

@@ -8,7 +8,7 @@
 #include <variant>
 #include <vector>
 
-#include "gaitforge/protocol/error.hpp"
+#include "gaitforge/error/expected.hpp"
 #include "gaitforge/protocol/sexp.hpp"
 
 namespace gaitforge::protocol {

@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "gaitforge/protocol/error.hpp"
+#include "gaitforge/error/expected.hpp"
 
 namespace gaitforge::protocol {
 
@@ -40,7 +40,7 @@ class FrameDecoder {
   std::optional<std::string_view> next();
 
   // A length prefix above max_frame_bytes() makes the decoder fail for good: the stream cannot be
-  // resynchronised. error().offset is the stream offset of that prefix.
+  // resynchronised. error().offset() is the stream offset of that prefix.
   bool failed() const { return error_.has_value(); }
   // Precondition: failed().
   const Error& error() const { return *error_; }

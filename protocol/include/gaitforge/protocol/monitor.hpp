@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "gaitforge/protocol/error.hpp"
+#include "gaitforge/error/expected.hpp"
 #include "gaitforge/protocol/sexp.hpp"
 
 namespace gaitforge::protocol {
@@ -101,7 +101,7 @@ struct MonitorOptions {
 
 // Parses a monitor frame: "(<state>)(RSG|RDS major minor)(<nodes>)". Unknown node attributes
 // are ignored; unknown game-state items kept as text.
-Result<MonitorFrame> parse_monitor_frame(std::string_view frame, const MonitorOptions& options = {});
+Expected<MonitorFrame> parse_monitor_frame(std::string_view frame, const MonitorOptions& options = {});
 // The same into `out`, reusing its nodes, strings and vectors from an earlier frame (a monitor
 // client parses every frame into one). After an error `out` holds no usable frame.
 Status parse_monitor_frame(std::string_view frame, MonitorFrame& out, const MonitorOptions& options = {});

@@ -35,7 +35,7 @@ class MonitorLogReader {
   std::size_t size() const { return lines_.size(); }
 
   // The frame of line `index` (0-based), read from the file.
-  Result<MonitorFrame> frame(std::size_t index);
+  Expected<MonitorFrame> frame(std::size_t index);
   // Rebuilds `scene` as it is after line `index`: from the last full frame at or before it.
   Status seek(std::size_t index, MonitorScene& scene);
   // Index of the last full frame at or before `index`.

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "gaitforge/protocol/error.hpp"
+#include "gaitforge/error/expected.hpp"
 #include "gaitforge/protocol/sexp.hpp"
 
 namespace gaitforge::protocol {
@@ -137,7 +137,7 @@ struct PerceptOptions {
 // field, non-numeric number in strict mode) at that predicate's offset. On error `out` holds
 // everything parsed before the bad predicate.
 Status parse_percept(std::string_view frame, Percept& out, const PerceptOptions& options = {});
-Result<Percept> parse_percept(std::string_view frame, const PerceptOptions& options = {});
+Expected<Percept> parse_percept(std::string_view frame, const PerceptOptions& options = {});
 
 // Appends the frame payload the real server would send for `percept` (§2.2 format, §6.2 order).
 // The order is the writer's job: whatever order the vectors are in, it writes

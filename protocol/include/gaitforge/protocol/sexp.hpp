@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "gaitforge/protocol/error.hpp"
+#include "gaitforge/error/expected.hpp"
 
 namespace gaitforge::protocol {
 

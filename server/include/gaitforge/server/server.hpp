@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <memory>
 #include <string>
-#include <variant>
 
+#include "gaitforge/error/expected.hpp"
 #include "gaitforge/server/settings.hpp"
 
 namespace gaitforge::server {
@@ -34,7 +34,7 @@ struct ServerStats {
 class Server {
  public:
   // Binds and listens on both ports. A failure (port taken, bad address) is a message.
-  static std::variant<std::unique_ptr<Server>, std::string> create(const Settings& settings);
+  static Expected<std::unique_ptr<Server>> create(const Settings& settings);
   ~Server();
   Server(const Server&) = delete;
   Server& operator=(const Server&) = delete;
