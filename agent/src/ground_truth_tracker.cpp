@@ -35,7 +35,7 @@ Status GroundTruthTracker::apply(std::string_view frame) {
 
 const GroundTruthTracker::Places& GroundTruthTracker::places(protocol::FieldSide side, int unum) {
   if (places_ && places_->side == side && places_->unum == unum) return *places_;
-  Places& found = places_.emplace(Places{side, unum});
+  Places& found = places_.emplace(Places{.side = side, .unum = unum});
   found.ball = protocol::find_ball(scene_);
   const std::optional<protocol::SceneAgent> agent = protocol::find_agent(scene_, side, unum);
   if (!agent) return found;

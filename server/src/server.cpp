@@ -56,7 +56,7 @@ struct Server::Impl {
     std::shared_ptr<Connection> connection;
     // It missed a frame: no delta fits its tree any more; a full frame once its queue is empty.
     bool needs_full = false;
-    WarnedKinds warned;  // ignored trainer commands already logged for it
+    WarnedKinds warned{};  // ignored trainer commands already logged for it
   };
 
   explicit Impl(const Settings& s) : settings(s), match(s) {}

@@ -134,7 +134,7 @@ TEST_P(ga_pagmo, ResumesAfterKill9) {
 }
 
 INSTANTIATE_TEST_SUITE_P(algorithms, ga_pagmo, ::testing::Values("cmaes", "xnes", "pso", "de"),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& test_param) { return test_param.param; });
 
 }  // namespace
 }  // namespace gaitforge::ga

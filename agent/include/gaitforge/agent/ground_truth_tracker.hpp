@@ -35,11 +35,11 @@ class GroundTruthTracker {
   struct Places {
     protocol::FieldSide side;
     int unum;
-    std::optional<std::uint32_t> ball;
+    std::optional<std::uint32_t> ball{};
     bool has_agent = false;
-    std::vector<std::uint32_t> bodies;  // the robot node's transform children, in order
+    std::vector<std::uint32_t> bodies{};  // the robot node's transform children, in order
     std::uint32_t torso = protocol::kNoNode;
-    std::optional<std::uint32_t> l_foot, r_foot;
+    std::optional<std::uint32_t> l_foot{}, r_foot{};
   };
   const Places& places(protocol::FieldSide side, int unum);
 
