@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 
 #include "gaitforge/nao/paper_walk.hpp"
 #include "motion_template.hpp"
@@ -130,22 +128,13 @@ std::size_t gene_index(const GaitFamily& family, std::string_view name) {
 }
 
 Expected<GaitFamily> parse_gait_family(std::string_view text, std::string_view source_name) {
-  try {
-    const toml::table root = toml::parse(text, source_name);
-    return read_family(Reader(source_name), root);
-  } catch (const toml::parse_error& error) {
-    return Error{fmt::format("{}:{}: {}", source_name, error.source().begin.line, error.description())};
-  } catch (const FileError& error) {
-    return Error{error.message};
-  }
+  return read_toml<GaitFamily>(text, source_name, read_family);
 }
 
 Expected<GaitFamily> load_gait_family(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{fmt::format("{}: cannot open the gait family file", path.string())};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_gait_family(text.str(), path.string());
+  const Expected<std::string> text = read_text_file(path, "the gait family file");
+  if (!text) return text.error();
+  return parse_gait_family(*text, path.string());
 }
 
 Expected<FourierGait> decode(const GaitFamily& family, std::span<const double> genes) {

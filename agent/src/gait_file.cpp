@@ -1,9 +1,7 @@
 #include "gaitforge/agent/gait_file.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <string>
 
 #include <fmt/ranges.h>
@@ -145,22 +143,15 @@ GaitFile read_file(const Reader& reader, const toml::table& root, const std::fil
 
 Expected<GaitFile> parse_gait_file(std::string_view text, std::string_view source_name,
                                  const std::filesystem::path& base_dir) {
-  try {
-    const toml::table root = toml::parse(text, source_name);
-    return read_file(Reader(source_name), root, base_dir);
-  } catch (const toml::parse_error& error) {
-    return Error{fmt::format("{}:{}: {}", source_name, error.source().begin.line, error.description())};
-  } catch (const FileError& error) {
-    return Error{error.message};
-  }
+  return read_toml<GaitFile>(text, source_name, [&](const Reader& reader, const toml::table& root) {
+    return read_file(reader, root, base_dir);
+  });
 }
 
 Expected<GaitFile> load_gait_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{fmt::format("{}: cannot open the gait file", path.string())};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_gait_file(text.str(), path.string(), path.parent_path());
+  const Expected<std::string> text = read_text_file(path, "the gait file");
+  if (!text) return text.error();
+  return parse_gait_file(*text, path.string(), path.parent_path());
 }
 
 }  // namespace gaitforge::agent

@@ -3,13 +3,18 @@
 #pragma once
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <initializer_list>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <string_view>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
+
+#include "gaitforge/error/expected.hpp"
 
 namespace gaitforge::agent {
 
@@ -89,5 +94,28 @@ class Reader {
  private:
   std::string_view source_;
 };
+
+// Parses `text` as TOML and reads its root with `read(reader, root)`: a syntax error or a
+// FileError raised by the reader becomes the Error, naming the source and line.
+template <class T, class Read>
+Expected<T> read_toml(std::string_view text, std::string_view source_name, Read read) {
+  try {
+    const toml::table root = toml::parse(text, source_name);
+    return read(Reader(source_name), root);
+  } catch (const toml::parse_error& error) {
+    return Error{fmt::format("{}:{}: {}", source_name, error.source().begin.line, error.description())};
+  } catch (const FileError& error) {
+    return Error{error.message};
+  }
+}
+
+// The whole of `path`; `what` names the file in the error ("the gait file").
+inline Expected<std::string> read_text_file(const std::filesystem::path& path, std::string_view what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{fmt::format("{}: cannot open {}", path.string(), what)};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return std::move(text).str();
+}
 
 }  // namespace gaitforge::agent
