@@ -8,6 +8,7 @@
   const LIMB_COLOUR = 0xd8d8d8;
   const FIELD_COLOUR = 0x2e8b3a;
   const RECONNECT_MS = 1000;
+  const FOLLOW_DISTANCE_M = 2.5;  // the camera's distance from a robot it starts following
 
   const state = {
     webgl: false, socket: false, live: null, connected: false, message: 'connecting',
@@ -15,6 +16,8 @@
     scoreLeft: 0, scoreRight: 0, teamLeft: '', teamRight: '',
     field: null, ball: null, robots: [], rendered: 0, follow: null, width: 0, height: 0,
   };
+  // ?follow=left+7 follows that robot from the start (a link to one robot, and the browser test).
+  state.follow = new URLSearchParams(location.search).get('follow') || null;
   window.gaitforgeState = state;
 
   // --- three.js set-up ---
@@ -153,6 +156,7 @@
       const option = document.createElement('option');
       option.value = key;
       option.textContent = (side === 'left' ? 'L' : 'R') + unum;
+      option.selected = key === state.follow;
       document.getElementById('follow').appendChild(option);
     }
     return robot;
@@ -318,8 +322,14 @@
     requestAnimationFrame(animate);
     const followed = state.follow && robots.get(state.follow);
     if (followed) {
-      // Keep the camera's offset from its target while the target follows the robot.
-      if (lastTorso) camera.position.add(new THREE.Vector3().subVectors(followed.torso, lastTorso));
+      // Close in on a robot newly followed, from the same direction; then keep the camera's
+      // offset from its target while the target follows the robot.
+      if (lastTorso) {
+        camera.position.add(new THREE.Vector3().subVectors(followed.torso, lastTorso));
+      } else {
+        const direction = new THREE.Vector3().subVectors(camera.position, controls.target).normalize();
+        camera.position.copy(followed.torso).addScaledVector(direction, FOLLOW_DISTANCE_M);
+      }
       controls.target.copy(followed.torso);
       lastTorso = followed.torso.clone();
     } else {
