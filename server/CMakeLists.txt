@@ -9,6 +9,7 @@ add_library(gaitforge_server STATIC
   src/match.cpp
   src/match_monitor.cpp
   src/match_percept.cpp
+  src/match_trainer.cpp
   src/monitor_log_writer.cpp
   src/monitor_scene.cpp
   src/play_mode.cpp
@@ -16,6 +17,7 @@ add_library(gaitforge_server STATIC
   src/safe_reposition.cpp
   src/scoring_rules.cpp
   src/server.cpp
+  src/warned_kinds.cpp
 )
 target_include_directories(gaitforge_server PUBLIC include)
 target_compile_definitions(gaitforge_server PRIVATE GAITFORGE_VERSION="${PROJECT_VERSION}")

@@ -15,7 +15,6 @@ constexpr double kHearRangeM = 50.0;
 constexpr std::size_t kMaxSayLength = 20;
 constexpr int kHearCreditMax = 2;
 constexpr int kHearCost = 2;
-constexpr std::size_t kQuotedCommandBytes = 60;  // of an ignored trainer command, in its warning
 
 sim::WorldConfig world_config(const Settings& settings) {
   sim::WorldConfig config;
@@ -28,14 +27,6 @@ sim::WorldConfig world_config(const Settings& settings) {
   config.ball_radius_m = settings.field.ball_radius_m;
   config.ball_mass_kg = settings.field.ball_mass_kg;
   return config;
-}
-
-TeamSide side_of(protocol::TrainerTeam team) {
-  switch (team) {
-    case protocol::TrainerTeam::left: return TeamSide::left;
-    case protocol::TrainerTeam::right: return TeamSide::right;
-    default: return TeamSide::none;
-  }
 }
 
 bool say_message_valid(std::string_view message) {
@@ -105,9 +96,18 @@ void Match::disconnect_agent(AgentId id) {
   }
 }
 
-void Match::warn_once(Agent& agent, std::string_view key, std::string_view message) {
-  if (agent.warned.insert(std::string(key)).second) {
-    spdlog::warn("agent {}: {} (further ones not logged)", agent.id, message);
+template <class... Args>
+void Match::warn_once(Agent& agent, IgnoredInput kind, fmt::format_string<Args...> format, Args&&... args) {
+  if (agent.warned.first(kind)) {
+    spdlog::warn("agent {}: {} (further ones not logged)", agent.id, fmt::format(format, std::forward<Args>(args)...));
+  }
+}
+
+template <class... Args>
+void Match::warn_once_about(Agent& agent, IgnoredInput kind, std::string_view detail, fmt::format_string<Args...> format,
+                            Args&&... args) {
+  if (agent.warned.first(kind, detail)) {
+    spdlog::warn("agent {}: {} (further ones not logged)", agent.id, fmt::format(format, std::forward<Args>(args)...));
   }
 }
 
@@ -117,68 +117,76 @@ FrameEffects Match::agent_frame(AgentId id, std::string_view frame) {
   if (agent == nullptr || agent->disconnected) return effects;
   const protocol::AgentCommands parsed = protocol::parse_agent_commands(frame);
   for (const auto& warning : parsed.warnings) {
-    warn_once(*agent, warning.message(), fmt::format("{} at byte {}", warning.message(), *warning.offset()));
+    warn_once_about(*agent, IgnoredInput::frame_warning, warning.message(), "{} at byte {}", warning.message(),
+                    *warning.offset());
   }
   if (parsed.error) {
-    warn_once(*agent, parsed.error->message(),
-              fmt::format("{} at byte {}; the rest of that frame was ignored", parsed.error->message(),
-                          *parsed.error->offset()));
+    warn_once_about(*agent, IgnoredInput::frame_error, parsed.error->message(),
+                    "{} at byte {}; the rest of that frame was ignored", parsed.error->message(),
+                    *parsed.error->offset());
   }
-  for (const auto& command : parsed.commands) realise_command(*agent, command, effects);
+  for (const auto& command : parsed.commands) {
+    std::visit([&](const auto& c) { realise_command(*agent, c, effects); }, command);
+  }
   return effects;
 }
 
-void Match::realise_command(Agent& agent, const protocol::AgentCommand& command, FrameEffects& effects) {
-  auto no_effector = [&](std::string_view name) {
-    warn_once(agent, fmt::format("no effector {}", name),
-              fmt::format("no effector registered for predicate {}", name));
-  };
-  std::visit(
-      [&](const auto& c) {
-        using T = std::decay_t<decltype(c)>;
-        if constexpr (std::is_same_v<T, protocol::SceneCommand>) {
-          if (agent.robot || agent.pending_scene_type) {
-            warn_once(agent, "second scene", "a second scene is ignored");
-            return;
-          }
-          const std::string_view path = c.rsg_path;
-          int type = 0;
-          if (path.ends_with("nao_hetero.rsg")) {
-            type = c.robot_type.value_or(0);
-          } else if (!path.ends_with("nao.rsg")) {
-            warn_once(agent, "scene", fmt::format("unknown scene {}; this server builds NAOs only", path));
-            return;
-          }
-          if (type < 0 || type >= nao::kRobotTypeCount) {
-            warn_once(agent, "scene", fmt::format("no robot type {} (0-4)", type));
-            return;
-          }
-          agent.pending_scene_type = type;
-        } else if constexpr (std::is_same_v<T, protocol::InitCommand>) {
-          if (!agent.robot) return no_effector("init");
-          agent.pending_init = c;
-        } else if constexpr (std::is_same_v<T, protocol::HingeCommand>) {
-          const auto joint = nao::joint_by_effector(c.effector);
-          const bool has_joint = joint && (agent.robot_type == nao::kToeRobotType ||
-                                           (*joint != nao::JointId::l_toe && *joint != nao::JointId::r_toe));
-          if (!agent.robot || !has_joint) return no_effector(c.effector);
-          sim::set_joint_velocity(world_, *agent.robot, *joint, c.velocity_rad_s);
-        } else if constexpr (std::is_same_v<T, protocol::BeamCommand>) {
-          if (!agent.robot) return no_effector("beam");
-          agent.pending_beam = c;
-        } else if constexpr (std::is_same_v<T, protocol::SayCommand>) {
-          if (!agent.robot) return no_effector("say");
-          say(agent, c.message);
-        } else if constexpr (std::is_same_v<T, protocol::SynCommand>) {
-          effects.syn = true;
-        } else if constexpr (std::is_same_v<T, protocol::PassCommand>) {
-          if (!agent.robot) return no_effector("pass");
-          agent.pending_pass = true;
-        } else {
-          no_effector(c.name);
-        }
-      },
-      command);
+void Match::no_effector(Agent& agent, std::string_view predicate) {
+  warn_once_about(agent, IgnoredInput::no_effector, predicate, "no effector registered for predicate {}", predicate);
+}
+
+void Match::realise_command(Agent& agent, const protocol::SceneCommand& command, FrameEffects&) {
+  if (agent.robot || agent.pending_scene_type) {
+    warn_once(agent, IgnoredInput::second_scene, "a second scene is ignored");
+    return;
+  }
+  const std::string_view path = command.rsg_path;
+  int type = 0;
+  if (path.ends_with("nao_hetero.rsg")) {
+    type = command.robot_type.value_or(0);
+  } else if (!path.ends_with("nao.rsg")) {
+    warn_once(agent, IgnoredInput::scene, "unknown scene {}; this server builds NAOs only", path);
+    return;
+  }
+  if (type < 0 || type >= nao::kRobotTypeCount) {
+    warn_once(agent, IgnoredInput::scene, "no robot type {} (0-4)", type);
+    return;
+  }
+  agent.pending_scene_type = type;
+}
+
+void Match::realise_command(Agent& agent, const protocol::InitCommand& command, FrameEffects&) {
+  if (!agent.robot) return no_effector(agent, "init");
+  agent.pending_init = command;
+}
+
+void Match::realise_command(Agent& agent, const protocol::HingeCommand& command, FrameEffects&) {
+  const auto joint = nao::joint_by_effector(command.effector);
+  const bool has_joint = joint && (agent.robot_type == nao::kToeRobotType ||
+                                   (*joint != nao::JointId::l_toe && *joint != nao::JointId::r_toe));
+  if (!agent.robot || !has_joint) return no_effector(agent, command.effector);
+  sim::set_joint_velocity(world_, *agent.robot, *joint, command.velocity_rad_s);
+}
+
+void Match::realise_command(Agent& agent, const protocol::BeamCommand& command, FrameEffects&) {
+  if (!agent.robot) return no_effector(agent, "beam");
+  agent.pending_beam = command;
+}
+
+void Match::realise_command(Agent& agent, const protocol::SayCommand& command, FrameEffects&) {
+  if (!agent.robot) return no_effector(agent, "say");
+  say(agent, command.message);
+}
+
+void Match::realise_command(Agent&, const protocol::SynCommand&, FrameEffects& effects) { effects.syn = true; }
+
+void Match::realise_command(Agent& agent, const protocol::PassCommand&, FrameEffects&) {
+  if (!agent.robot) return no_effector(agent, "pass");
+  agent.pending_pass = true;
+}
+
+void Match::realise_command(Agent& agent, const protocol::UnknownCommand& command, FrameEffects&) {
+  no_effector(agent, command.name);
 }
 
 void Match::say(Agent& speaker, const std::string& message) {
@@ -188,7 +196,7 @@ void Match::say(Agent& speaker, const std::string& message) {
     return;
   }
   if (speaker.side == TeamSide::none) {
-    warn_once(speaker, "say before init", "say before a successful init is ignored");
+    warn_once(speaker, IgnoredInput::say_before_init, "say before a successful init is ignored");
     return;
   }
   const Eigen::Vector3d from = sim::robot_truth(world_, *speaker.robot).torso.position_m;
@@ -264,7 +272,7 @@ void Match::realise_beam(Agent& agent, const protocol::BeamCommand& beam) {
   const auto placed = beam_placement(agent.side, beam.x_m, beam.y_m, beam.rot_deg, draw, settings_.field,
                                      settings_.rules.start_any_field_position);
   if (!placed) {
-    warn_once(agent, "beam", "beam to a non-finite position ignored");
+    warn_once(agent, IgnoredInput::beam, "beam to a non-finite position ignored");
     return;
   }
   sim::beam_robot(world_, *agent.robot, {placed->torso_m, placed->yaw_deg});
@@ -297,103 +305,6 @@ void Match::remove_body(Agent& agent) {
   agent.unum = 0;
   agent.percept_ready = false;
   needs_full_frame_ = true;
-}
-
-void Match::trainer_frame(std::string_view frame, WarnedKinds* warned) {
-  const protocol::TrainerCommands parsed = protocol::parse_trainer_commands(frame);
-  for (const auto& warning : parsed.warnings) {
-    const std::string_view command = frame.substr(std::min<std::size_t>(*warning.offset(), frame.size()));
-    const std::string_view name = command.substr(0, command.find_first_of(" ()", 1));
-    if (warned != nullptr && !warned->insert(fmt::format("{} {}", warning.message(), name)).second) continue;
-    spdlog::warn("trainer command ignored: {} at byte {}: {}{}", warning.message(), *warning.offset(),
-                 command.substr(0, kQuotedCommandBytes), warned != nullptr ? " (further ones not logged)" : "");
-  }
-  for (const auto& command : parsed.commands) {
-    // killsim needs no cycle: an idle sync-mode server must obey it too.
-    if (std::holds_alternative<protocol::KillSim>(command)) {
-      spdlog::info("trainer: killsim");
-      kill_requested_ = true;
-    }
-    trainer_queue_.push_back(command);
-  }
-}
-
-Match::Agent* Match::agent_by_ref(const protocol::PlayerRef& ref) {
-  std::optional<std::pair<TeamSide, int>> who = selected_;
-  if (ref.team && ref.unum) who = std::pair{side_of(*ref.team), *ref.unum};
-  if (!who) return nullptr;
-  for (auto& agent : agents_) {
-    if (agent.robot && agent.side == who->first && agent.unum == who->second) return &agent;
-  }
-  return nullptr;
-}
-
-void Match::apply_trainer(const protocol::TrainerCommand& command) {
-  std::visit(
-      [&](const auto& c) {
-        using T = std::decay_t<decltype(c)>;
-        if constexpr (std::is_same_v<T, protocol::SetPlayMode>) {
-          if (const auto mode = play_mode_by_name(c.play_mode)) {
-            game_.set_play_mode(*mode);
-          } else {
-            spdlog::warn("trainer: unknown play mode {}", c.play_mode);
-          }
-        } else if constexpr (std::is_same_v<T, protocol::KickOff>) {
-          apply_orders(game_.kick_off(side_of(c.team), (random_() & 1U) != 0));
-        } else if constexpr (std::is_same_v<T, protocol::DropBall>) {
-          apply_orders(game_.drop_ball(field_view()));
-        } else if constexpr (std::is_same_v<T, protocol::SetBall>) {
-          const sim::BallState now = sim::ball(world_);
-          const Eigen::Vector3d position = c.pos_m ? Eigen::Vector3d((*c.pos_m)[0], (*c.pos_m)[1], (*c.pos_m)[2]) : now.position_m;
-          const Eigen::Vector3d velocity = c.vel_m_s ? Eigen::Vector3d((*c.vel_m_s)[0], (*c.vel_m_s)[1], (*c.vel_m_s)[2]) : now.velocity_m_s;
-          if (position.allFinite() && velocity.allFinite()) sim::set_ball(world_, position, velocity);
-        } else if constexpr (std::is_same_v<T, protocol::SetAgent>) {
-          // As upstream: only a player named by both team and unum; anything less clears the selection.
-          if (!c.player.team || !c.player.unum) {
-            selected_.reset();
-            return;
-          }
-          Agent* agent = agent_by_ref(c.player);
-          if (agent == nullptr || !agent->robot) return;
-          if (c.move) {
-            const auto& m = *c.move;
-            sim::place_robot(world_, *agent->robot, {{m[0], m[1], m[2]}, m[3]});
-          } else if (c.pos_m) {
-            // Rigidly, as the real trainer's pos: tilt, heading and joint angles kept.
-            const auto& p = *c.pos_m;
-            sim::move_robot(world_, *agent->robot, {p[0], p[1], p[2]});
-          }
-        } else if constexpr (std::is_same_v<T, protocol::SelectPlayer>) {
-          if (c.player.unum && *c.player.unum < 0) {
-            selected_.reset();
-          } else if (c.player.team && c.player.unum) {
-            selected_ = std::pair{side_of(*c.player.team), *c.player.unum};
-          } else {
-            // The next player with a team, after the selected one.
-            std::vector<std::pair<TeamSide, int>> players;
-            for (const auto& agent : agents_) {
-              if (agent.robot && agent.side != TeamSide::none) players.emplace_back(agent.side, agent.unum);
-            }
-            if (players.empty()) return;
-            auto it = selected_ ? std::find(players.begin(), players.end(), *selected_) : players.end();
-            selected_ = (it == players.end() || std::next(it) == players.end()) ? players.front() : *std::next(it);
-          }
-        } else if constexpr (std::is_same_v<T, protocol::KillPlayer>) {
-          if (Agent* agent = agent_by_ref(c.player)) {
-            spdlog::info("trainer: agent {} killed", agent->id);
-            remove_body(*agent);
-          }
-        } else if constexpr (std::is_same_v<T, protocol::ReposPlayer>) {
-          if (Agent* agent = agent_by_ref(c.player)) apply_orders(game_.repos(field_view(), agent->side, agent->unum));
-        } else if constexpr (std::is_same_v<T, protocol::SetGameTime>) {
-          if (c.time_s >= 0.0 && std::isfinite(c.time_s)) game_.set_game_time(c.time_s);
-        } else if constexpr (std::is_same_v<T, protocol::SetScore>) {
-          if (c.left >= 0 && c.right >= 0) game_.set_score(c.left, c.right);
-        } else if constexpr (std::is_same_v<T, protocol::RequestFullState>) {
-          needs_full_frame_ = true;
-        }
-      },
-      command);
 }
 
 void Match::apply_orders(const RefereeOrders& orders) {
@@ -512,18 +423,35 @@ void Match::update_self_collisions() {
 }
 
 void Match::step() {
+  run_trainer_queue();
+  realise_pending_commands();
+  step_physics();
+  remove_disconnected_agents();
+  control_game();
+  generate_percepts();
+  distribute_monitor_events();
+}
+
+void Match::run_trainer_queue() {
   while (!trainer_queue_.empty()) {
     const protocol::TrainerCommand command = std::move(trainer_queue_.front());
     trainer_queue_.pop_front();
-    apply_trainer(command);
+    std::visit([&](const auto& c) { apply_trainer(c); }, command);
   }
+}
+
+void Match::realise_pending_commands() {
   for (auto& agent : agents_) {
     if (!agent.disconnected) realise_pending(agent);
   }
+}
 
+void Match::step_physics() {
   sim::step(world_);
   ++cycle_;
+}
 
+void Match::remove_disconnected_agents() {
   for (auto it = agents_.begin(); it != agents_.end();) {
     if (it->disconnected) {
       remove_body(*it);
@@ -533,6 +461,9 @@ void Match::step() {
       ++it;
     }
   }
+}
+
+void Match::control_game() {
   // Without the referee the game only keeps the clock: the view would be built for nothing.
   apply_orders(game_.update(settings_.rules.referee ? field_view() : FieldView{}, sim::kStepS));
   if (settings_.rules.self_collision_freeze) {
@@ -542,6 +473,9 @@ void Match::step() {
       update_self_collisions();
     }
   }
+}
+
+void Match::generate_percepts() {
   for (auto& agent : agents_) {
     agent.team_hear_credit = std::min(kHearCreditMax, agent.team_hear_credit + 1);
     agent.opponent_hear_credit = std::min(kHearCreditMax, agent.opponent_hear_credit + 1);

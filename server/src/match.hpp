@@ -8,9 +8,10 @@
 #include <map>
 #include <optional>
 #include <random>
-#include <set>
 #include <string>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "gaitforge/protocol/effector.hpp"
 #include "gaitforge/protocol/monitor.hpp"
@@ -21,6 +22,7 @@
 #include "gaitforge/server/settings.hpp"
 #include "gaitforge/sim/sim.hpp"
 #include "monitor_scene.hpp"
+#include "warned_kinds.hpp"
 
 namespace gaitforge::server {
 
@@ -30,9 +32,6 @@ using AgentId = int;
 // own (PROTOCOL.md §8.5: a log's deltas are relative to its own previous line).
 enum class MonitorChannel : std::uint8_t { live, log };
 inline constexpr int kMonitorChannelCount = 2;
-
-// The kinds of ignored input already logged for one client: each kind is logged once.
-using WarnedKinds = std::set<std::string, std::less<>>;
 
 // What an agent frame contained that the caller must know.
 struct FrameEffects {
@@ -55,16 +54,18 @@ class Match {
   FrameEffects agent_frame(AgentId id, std::string_view frame);
 
   // A trainer frame from a monitor: its commands run at the start of the next step, in order.
-  // An ignored command is logged once per kind and client when `warned` is that client's set
-  // (a tool that sends it every cycle fills no log), every time without one.
+  // An ignored command is logged once per kind and client when `warned` is that client's
+  // record (a tool that sends it every cycle fills no log), every time without one.
   void trainer_frame(std::string_view frame, WarnedKinds* warned = nullptr);
 
   // In sync mode the server runs no cycle while this is false: no agent has a body or a
   // pending scene (and no robot waits for removal).
   bool has_work() const;
 
-  // One cycle: trainer commands, pending scene/init/beam/pass, the physics step, game control
-  // (removals, clock, referee, self-collision freeze), then the percept of every agent.
+  // One cycle, in stages: trainer commands, pending scene/init/beam/pass, the physics step,
+  // removals, game control (clock, referee, self-collision freeze), the percept of every agent,
+  // then the cycle's fouls and structural changes handed to the monitor channels. The monitor
+  // frames themselves are the caller's (their interval and kind are per channel and client).
   void step();
 
   std::int64_t cycle() const { return cycle_; }
@@ -108,20 +109,61 @@ class Match {
     std::vector<protocol::Hear> heard;
     std::string percept;
     bool percept_ready = false;
-    WarnedKinds warned;  // warnings already logged for this agent
+    WarnedKinds warned;  // ignored input already logged for this agent
   };
 
   Agent* find(AgentId id);
   const Agent* find(AgentId id) const;
-  void warn_once(Agent& agent, std::string_view key, std::string_view message);
-  void realise_command(Agent& agent, const protocol::AgentCommand& command, FrameEffects& effects);
+  // Logs the first warning of its kind (and detail) for the agent; formats nothing otherwise.
+  template <class... Args>
+  void warn_once(Agent& agent, IgnoredInput kind, fmt::format_string<Args...> format, Args&&... args);
+  template <class... Args>
+  void warn_once_about(Agent& agent, IgnoredInput kind, std::string_view detail, fmt::format_string<Args...> format,
+                       Args&&... args);
+
+  // The stages of step(), in order.
+  void run_trainer_queue();
+  void realise_pending_commands();
+  void step_physics();
+  void remove_disconnected_agents();
+  void control_game();
+  void generate_percepts();
+  // Hands the structural changes and fouls since the last call to every channel in use: the
+  // last stage, and before each monitor frame for the changes between cycles.
+  void distribute_monitor_events();
+
+  // One agent command, as it arrives.
+  void realise_command(Agent& agent, const protocol::SceneCommand& command, FrameEffects& effects);
+  void realise_command(Agent& agent, const protocol::InitCommand& command, FrameEffects& effects);
+  void realise_command(Agent& agent, const protocol::HingeCommand& command, FrameEffects& effects);
+  void realise_command(Agent& agent, const protocol::BeamCommand& command, FrameEffects& effects);
+  void realise_command(Agent& agent, const protocol::SayCommand& command, FrameEffects& effects);
+  void realise_command(Agent& agent, const protocol::SynCommand& command, FrameEffects& effects);
+  void realise_command(Agent& agent, const protocol::PassCommand& command, FrameEffects& effects);
+  void realise_command(Agent& agent, const protocol::UnknownCommand& command, FrameEffects& effects);
+  void no_effector(Agent& agent, std::string_view predicate);
   void say(Agent& speaker, const std::string& message);
   void realise_pending(Agent& agent);
   void build_body(Agent& agent, int robot_type);
   void realise_init(Agent& agent, const protocol::InitCommand& init);
   void realise_beam(Agent& agent, const protocol::BeamCommand& beam);
   void remove_body(Agent& agent);
-  void apply_trainer(const protocol::TrainerCommand& command);
+  // One trainer command, at the start of the step after it arrived.
+  void apply_trainer(const protocol::SetPlayMode& command);
+  void apply_trainer(const protocol::KickOff& command);
+  void apply_trainer(const protocol::DropBall& command);
+  void apply_trainer(const protocol::SetBall& command);
+  void apply_trainer(const protocol::SetAgent& command);
+  void apply_trainer(const protocol::SelectPlayer& command);
+  void apply_trainer(const protocol::KillPlayer& command);
+  void apply_trainer(const protocol::ReposPlayer& command);
+  void apply_trainer(const protocol::SetGameTime& command);
+  void apply_trainer(const protocol::SetScore& command);
+  void apply_trainer(const protocol::RequestFullState& command);
+  void apply_trainer(const protocol::KillSim& command);
+  void apply_trainer(const protocol::GetAck& command);
+  void apply_trainer(const protocol::MonitorInit& command);
+  void apply_trainer(const protocol::UnknownTrainerCommand& command);
   Agent* agent_by_ref(const protocol::PlayerRef& ref);
   void apply_orders(const RefereeOrders& orders);
   FieldView field_view() const;
@@ -178,8 +220,6 @@ class Match {
     SentState sent;
     std::vector<protocol::Foul> fouls;  // since the channel's last frame
   };
-  // Hands the structural changes and fouls since the last call to every channel in use.
-  void distribute_monitor_events();
   std::array<ChannelState, kMonitorChannelCount> channels_;
 };
 

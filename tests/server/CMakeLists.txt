@@ -21,7 +21,7 @@ add_dependencies(server_program_tests gaitforge-server)
 target_include_directories(server_program_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
 
 gaitforge_add_test(server_match_tests
-  SOURCES match_test.cpp
+  SOURCES match_test.cpp warned_kinds_test.cpp
   LIBS gaitforge_server
   SANITIZE TIMEOUT 60)
 target_include_directories(server_match_tests PRIVATE ${CMAKE_SOURCE_DIR}/server/src)

@@ -35,6 +35,30 @@ protocol::Percept percept_of(const Match& match, AgentId id) {
 
 double round2(double v) { return std::round(v * 100.0) / 100.0; }
 
+// The default logger's lines while it lives ("level message").
+class LogCapture {
+ public:
+  LogCapture() : previous_(spdlog::default_logger()) {
+    sink_->set_pattern("%l %v");
+    spdlog::set_default_logger(std::make_shared<spdlog::logger>("capture", sink_));
+  }
+  ~LogCapture() { spdlog::set_default_logger(previous_); }
+  LogCapture(const LogCapture&) = delete;
+  LogCapture& operator=(const LogCapture&) = delete;
+
+  std::vector<std::string> warnings() const {
+    std::vector<std::string> out;
+    for (const std::string& line : sink_->last_formatted()) {
+      if (line.rfind("warning", 0) == 0) out.push_back(line);
+    }
+    return out;
+  }
+
+ private:
+  std::shared_ptr<spdlog::sinks::ringbuffer_sink_mt> sink_ = std::make_shared<spdlog::sinks::ringbuffer_sink_mt>(64);
+  std::shared_ptr<spdlog::logger> previous_;
+};
+
 // A robot that did init as team "ref", unum 1.
 struct Fixture {
   explicit Fixture(Settings settings = {}) : match(settings) {
@@ -258,22 +282,34 @@ TEST(ServerMatch, AgentActsOnlyOnAPlayerNamedByTeamAndNumberAsUpstream) {
 
 TEST(ServerMatch, Rcssmonitor3dsInitIsIgnoredWithoutAWarningAnUnknownCommandWithOneOncePerClient) {
   Fixture f;
-  auto sink = std::make_shared<spdlog::sinks::ringbuffer_sink_mt>(16);
-  sink->set_pattern("%l %v");
-  const auto previous = spdlog::default_logger();
-  spdlog::set_default_logger(std::make_shared<spdlog::logger>("capture", sink));
+  LogCapture log;
   WarnedKinds warned;
   f.match.trainer_frame("(init)", &warned);
   f.match.trainer_frame("(cheat 1)", &warned);
   f.match.trainer_frame("(cheat 2)(init)", &warned);  // the same kind again: not logged again
   f.match.step();
-  spdlog::set_default_logger(previous);
-  std::vector<std::string> warnings;
-  for (const std::string& line : sink->last_formatted()) {
-    if (line.rfind("warning", 0) == 0) warnings.push_back(line);
-  }
+  const std::vector<std::string> warnings = log.warnings();
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("(cheat 1)"), std::string::npos) << warnings[0];
+}
+
+TEST(ServerMatch, AnAgentsIgnoredInputIsLoggedOncePerKindAndPredicate) {
+  Fixture f;
+  LogCapture log;
+  for (int cycle = 0; cycle < 5; ++cycle) {
+    // lle7 is a toe: robot type 0 has none.
+    f.match.agent_frame(f.id, "(foo 1)(lle7 0.5)(scene rsg/agent/nao/nao.rsg)(bar 2)");
+    f.match.step();
+  }
+  const std::vector<std::string> warnings = log.warnings();
+  auto lines_with = [&](std::string_view text) {
+    return std::count_if(warnings.begin(), warnings.end(),
+                         [&](const std::string& line) { return line.find(text) != std::string::npos; });
+  };
+  EXPECT_EQ(lines_with("predicate foo"), 1);
+  EXPECT_EQ(lines_with("predicate bar"), 1);
+  EXPECT_EQ(lines_with("predicate lle7"), 1);
+  EXPECT_EQ(lines_with("a second scene is ignored"), 1);
 }
 
 TEST(ServerMatch, AgentPosMovesAFallenRobotRigidly) {
