@@ -25,7 +25,8 @@ add_library(gaitforge_ga
   src/slurm_manifest.cpp
   src/slurm_queue.cpp
   src/stop_signal.cpp
-  src/trial_runner.cpp)
+  src/trial_runner.cpp
+  src/validation.cpp)
 target_include_directories(gaitforge_ga PUBLIC include)
 target_link_libraries(gaitforge_ga PUBLIC gaitforge_error tomlplusplus::tomlplusplus PRIVATE fmt::fmt Pagmo::pagmo)
 

@@ -34,6 +34,7 @@ struct Options {
   std::string executor = "local";
   RunOverrides overrides;
   std::vector<std::string> initial_files;
+  std::string family;  // --family FILE: the run's gait family instead of the config's genes
 };
 
 // A new run folder: the config as given, its family and the overrides beside it.
@@ -78,12 +79,16 @@ int main(int argc, char** argv) {
   auto* sigma0 = app.add_option("--sigma0", options.overrides.sigma0, "cmaes, xnes: initial step as a share of each gene's range ([ga] sigma0)");
   auto* initial = app.add_option("--initial", options.initial_files,
                                  "params or gait file whose genes join the initial population (repeatable)");
+  auto* family = app.add_option("--family", options.family,
+                                "gait family file (configs/families/*.toml) whose genes and bounds the run evolves, "
+                                "instead of the config's family or [genes]");
   config->needs(out);
   out->needs(config);
-  resume->excludes(config)->excludes(out)->excludes(seed)->excludes(population)->excludes(generations)->excludes(trial)->excludes(algorithm_flag)->excludes(initial)->excludes(sigma0);
+  resume->excludes(config)->excludes(out)->excludes(seed)->excludes(population)->excludes(generations)->excludes(trial)->excludes(algorithm_flag)->excludes(initial)->excludes(sigma0)->excludes(family);
   CLI11_PARSE(app, argc, argv);
   if (options.resume.empty() && options.config.empty()) return fail("give --config FILE --out RUN_DIR, or --resume RUN_DIR");
   if (!options.config.empty()) options.config = gaitforge::paths::find_data_file(options.config).string();
+  if (!options.family.empty()) options.family = std::filesystem::absolute(gaitforge::paths::find_data_file(options.family)).string();
 
   const bool resuming = !options.resume.empty();
   // Absolute, because every evaluation runs inside its own folder.
@@ -95,7 +100,8 @@ int main(int argc, char** argv) {
     options.overrides = *stored;
   } else {
     // Read the config before creating anything, so a bad file leaves no folder behind.
-    auto checked = load_run_config(options.config);
+    auto checked = load_run_config(options.config, options.family.empty() ? std::nullopt
+                                                                          : std::optional<std::filesystem::path>(options.family));
     if (!checked) return fail(checked.error().message());
     for (const std::string& file : options.initial_files) {
       auto genome = read_genome(file, checked->genes);

@@ -11,6 +11,7 @@
 
 #include "gaitforge/ga/algorithm_factory.hpp"
 #include "gaitforge/ga/command_template.hpp"
+#include "gaitforge/ga/validation.hpp"
 
 namespace gaitforge::ga {
 namespace {
@@ -195,14 +196,15 @@ Status read_fitness(const ConfigReader& reader, const toml::table& fitness, RunC
   return success();
 }
 
-Status read_family(const ConfigReader& reader, const toml::node& node, const std::filesystem::path& base_dir,
+// `node` is the config's `family` key; absent when `family_file` replaces the config's genes.
+Status read_family(const ConfigReader& reader, const toml::node* node, const std::filesystem::path& base_dir,
                    const std::optional<std::filesystem::path>& family_file, RunConfig& config) {
-  const auto path = node.value_exact<std::string>();
-  if (!path) return reader.at(node.source(), "family", "must be a path (string)");
-  std::filesystem::path file = family_file.value_or(std::filesystem::path(*path));
+  const auto path = node ? node->value_exact<std::string>() : std::nullopt;
+  if (node && !path) return reader.at(node->source(), "family", "must be a path (string)");
+  std::filesystem::path file = family_file.value_or(std::filesystem::path(path.value_or("")));
   if (file.is_relative()) file = base_dir / file;
   auto family = load_family(file);
-  if (!family) return reader.at(node.source(), "family", family.error().message());
+  if (!family) return node ? reader.at(node->source(), "family", family.error().message()) : family.error();
   config.genes = family->genes;
   config.family = std::move(*family);
   config.family_file = std::filesystem::absolute(file).lexically_normal();
@@ -269,6 +271,37 @@ Status read_slurm(const ConfigReader& reader, const toml::table& slurm, RunConfi
   return success();
 }
 
+Status read_validation(const ConfigReader& reader, const toml::table& validation, RunConfig& config) {
+  if (Status s = reader.only_known(validation, "validation", {"gaits", "lengths_s", "starts", "position_m", "yaw_deg", "max_drift_deg"});
+      !s) {
+    return s;
+  }
+  ValidationSettings& settings = config.validation;
+  Status steps[] = {
+      reader.number(validation, "validation", "gaits", settings.gaits, 0, 1e6),
+      reader.number(validation, "validation", "starts", settings.starts, 1, 1e6),
+      reader.number(validation, "validation", "position_m", settings.position_m, 0, 1e3),
+      reader.number(validation, "validation", "yaw_deg", settings.yaw_deg, 0, 180),
+      reader.number(validation, "validation", "max_drift_deg", settings.max_drift_deg, 0, 1e6),
+  };
+  for (Status& step : steps) {
+    if (!step) return step;
+  }
+  if (const toml::node* lengths = validation.get("lengths_s")) {
+    const toml::array* array = lengths->as_array();
+    if (!array || array->empty()) return reader.at(lengths->source(), "validation.lengths_s", "must be a non-empty array of seconds");
+    settings.lengths_s.clear();
+    for (const toml::node& item : *array) {
+      const auto seconds = item.value<double>();
+      if (!seconds || !item.is_number() || !(*seconds > 0)) {
+        return reader.at(item.source(), "validation.lengths_s", "must hold positive numbers of seconds");
+      }
+      settings.lengths_s.push_back(*seconds);
+    }
+  }
+  return success();
+}
+
 }  // namespace
 
 Expected<RunConfig> parse_run_config(std::string_view text, std::string_view source_name,
@@ -283,7 +316,7 @@ Expected<RunConfig> parse_run_config(std::string_view text, std::string_view sou
   }
   const ConfigReader reader(source_name);
   if (Status s = reader.only_known(root, "", {"family", "ga", "stop", "genes", "trial", "fitness", "evaluation", "results",
-                                          "slurm"});
+                                          "slurm", "validation"});
       !s) {
     return s.error();
   }
@@ -299,19 +332,27 @@ Expected<RunConfig> parse_run_config(std::string_view text, std::string_view sou
   if (family && root.contains("genes")) {
     return reader.at(root.get("genes")->source(), "genes", "the family names the genes and their bounds; give one of family and [genes]");
   }
-  if (family) {
-    if (Status s = read_family(reader, *family, base_dir, family_file, config); !s) return s.error();
+  const bool has_family = family || family_file;
+  if (has_family) {
+    if (Status s = read_family(reader, family, base_dir, family_file, config); !s) return s.error();
   }
   const Section sections[] = {{"ga", false, read_ga},       {"stop", false, read_stop},
-                              {"genes", !family, read_genes}, {"trial", true, read_trial},
+                              {"genes", !has_family, read_genes}, {"trial", true, read_trial},
                               {"fitness", false, read_fitness},
                               {"evaluation", false, read_evaluation}, {"results", false, read_results},
-                              {"slurm", false, read_slurm}};
+                              {"slurm", false, read_slurm}, {"validation", false, read_validation}};
   for (const Section& section : sections) {
+    // The family's genes replace the config's [genes] (--family).
+    if (section.name == "genes" && has_family) continue;
     auto table = reader.section(root, section.name, section.required);
     if (!table) return table.error();
     if (*table) {
       if (Status s = section.read(reader, **table, config); !s) return s.error();
+    }
+  }
+  if (config.validation.gaits > 0) {
+    if (auto trials = validation_trials(config.validation, config.trial, config.seed); !trials) {
+      return Error{fmt::format("{}: [validation]: {}", source_name, trials.error().message())};
     }
   }
   return config;

@@ -6,6 +6,7 @@
 #include <map>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -14,6 +15,7 @@
 #include "gaitforge/ga/journal.hpp"
 #include "gaitforge/ga/params_file.hpp"
 #include "gaitforge/ga/results.hpp"
+#include "gaitforge/ga/validation.hpp"
 
 namespace gaitforge::ga {
 
@@ -34,6 +36,7 @@ struct Known {
   double fitness;
   std::size_t generation;
   std::size_t individual;
+  bool failed;
 };
 
 // The fitness file's other figures (speed, distance, fall ...) as "key = value" lines.
@@ -72,7 +75,7 @@ class Run {
 
  private:
   void remember(const JournalEntry& entry) {
-    known_.insert_or_assign(entry.genes, Known{entry.fitness, entry.generation, entry.individual});
+    known_.insert_or_assign(entry.genes, Known{entry.fitness, entry.generation, entry.individual, entry.failed});
     Counts& counts = counts_[entry.generation];
     ++counts.evaluations;
     if (entry.failed) ++counts.failures;
@@ -98,6 +101,8 @@ class Run {
   Status record_generation(CoordinatorState& state, const std::vector<Genome>& genomes, const std::vector<double>& fitness,
                            double wall);
   Status write_results(const CoordinatorState& state) const;
+  // Validates the run's best distinct gaits (validation.hpp); false if stopped on the way.
+  Expected<bool> validate_best() const;
 
   const CoordinatorContext& context_;
   const RunConfig& config_;
@@ -247,6 +252,48 @@ Status Run::write_results(const CoordinatorState& state) const {
   return write_file_atomically(context_.folder.best_table(), table);
 }
 
+Expected<bool> Run::validate_best() const {
+  std::vector<std::pair<const Genome*, const Known*>> evaluated;
+  for (const auto& [genes, known] : known_) {
+    if (!known.failed) evaluated.emplace_back(&genes, &known);
+  }
+  std::sort(evaluated.begin(), evaluated.end(), [](const auto& a, const auto& b) {
+    return std::tie(a.second->fitness, a.second->generation, a.second->individual) <
+           std::tie(b.second->fitness, b.second->generation, b.second->individual);
+  });
+  evaluated.resize(std::min(evaluated.size(), config_.validation.gaits));
+  std::vector<ValidationCandidate> candidates;
+  for (const auto& [genes, known] : evaluated) {
+    const std::filesystem::path dir = context_.folder.individual_dir(known->generation, known->individual);
+    candidates.push_back({Individual{*genes, known->fitness}, std::filesystem::relative(dir, context_.folder.root).string()});
+  }
+  auto trials = validation_trials(config_.validation, config_.trial, config_.seed);
+  if (!trials) return trials.error();
+  const ValidationContext validation{config_, context_.folder.validation(), context_.bindir, context_.executor,
+                                     [this](const std::string& line) { context_.progress.message(line); }};
+  auto gaits = validate(validation, candidates, *trials);
+  if (!gaits) return gaits.error();
+  if (!*gaits) return false;
+  if (Status s = write_file_atomically(context_.folder.validation() / "trials.csv", validation_csv(**gaits)); !s) return s.error();
+  const auto passed = std::find_if((*gaits)->begin(), (*gaits)->end(), [](const GaitValidation& g) { return g.passed; });
+  if (passed != (*gaits)->end()) {
+    const std::string gait = fmt::format("# The best gait of this run that passed every validation trial (best.md): {}, fitness {}.\n"
+                                         "# Replay: gaitforge-agent --params best-validated.toml\n",
+                                         passed->found_in, passed->gait.fitness) +
+                             params_text(config_, passed->gait.genes);
+    if (Status s = write_file_atomically(context_.folder.best_validated_gait(), gait); !s) return s.error();
+  } else {
+    std::error_code ignored;
+    std::filesystem::remove(context_.folder.best_validated_gait(), ignored);  // from an earlier validation of this run
+  }
+  std::ifstream table_file(context_.folder.best_table());
+  std::ostringstream table;
+  table << table_file.rdbuf();
+  table << validation_markdown(**gaits, config_.validation);
+  if (Status s = write_file_atomically(context_.folder.best_table(), table.str()); !s) return s.error();
+  return true;
+}
+
 Expected<RunResult> Run::execute(CoordinatorState state) {
   const CoordinatorState at_start = state;
   if (Status s = truncate_generations(context_.folder.generations(), state.next_generation); !s) return s.error();
@@ -269,6 +316,11 @@ Expected<RunResult> Run::execute(CoordinatorState state) {
       }
     }
     if (Status s = write_results(state); !s) return s.error();
+    if (*reason != StopReason::interrupted && config_.validation.gaits > 0) {
+      auto validated = validate_best();
+      if (!validated) return validated.error();
+      if (!*validated) reason = StopReason::interrupted;
+    }
     RunResult result{*reason, state.best.value_or(Individual{}), state.next_generation};
     return result;
   }

@@ -12,6 +12,7 @@ target_compile_definitions(ga_test_support PRIVATE
 # In-process: operators, the GA, configs, files, processes.
 gaitforge_add_test(ga_tests
   SOURCES operators_test.cpp paper_ga_test.cpp config_test.cpp family_test.cpp files_test.cpp process_test.cpp
+          validation_test.cpp
   LIBS gaitforge_ga gaitforge_nao ga_test_support
   SANITIZE
   TIMEOUT 60)

@@ -1,6 +1,9 @@
 // A short evolution on the in-repo server and agent through the default evaluation command.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <set>
+
 #include <toml++/toml.h>
 
 #include "sphere_run.hpp"
@@ -41,6 +44,59 @@ TEST(ga_real_run, ShortEvolutionOnTheInRepoServerLeavesTheRunFolderAndPlot) {
     EXPECT_TRUE(plot.exit.success()) << plot.output;
     EXPECT_TRUE(std::filesystem::exists(run / "fitness.png"));
   }
+}
+
+TEST(ga_real_run, TheBestGaitsAreValidatedFromPerturbedStartsAndCached) {
+  const std::string bin = GAITFORGE_BIN_DIR;
+  if (!std::filesystem::exists(bin + "/gaitforge-server") || !std::filesystem::exists(bin + "/gaitforge-agent")) {
+    GTEST_SKIP() << "gaitforge-server and gaitforge-agent are not built";
+  }
+  TempDir dir;
+  const std::string source = GAITFORGE_SOURCE_DIR;
+  const auto config = dir.path() / "validated.toml";
+  write_text(config, "family = \"" + source + "/configs/families/paper-19.toml\"\n" +
+                         "[ga]\nalgorithm = \"cmaes\"\npopulation = 5\n[stop]\ngenerations = 1\n"
+                         "[trial]\nlength_s = 1.0\nramp_s = 0.5\nstart = [-13.0, 0.0, 0.0]\nball = [2.0, 0.0]\nfall_penalty = 15.0\n"
+                         "[validation]\ngaits = 2\nlengths_s = [1.0, 1.5]\nstarts = 2\n");
+  const auto run = dir.path() / "run";
+  // The paper's Table 1 gait as one of the five: a gait that walks among random ones.
+  const ProgramRun evolve = run_program({evolve_program(), "--config", config.string(), "--out", run.string(), "--workers", "2",
+                                         "--initial", source + "/configs/gaits/paper-table1.toml"},
+                                        dir.path(), 120);
+  ASSERT_TRUE(evolve.exit.success()) << evolve.output;
+  EXPECT_NE(evolve.output.find("validation: 2 gait(s) x 4 trial(s), 8 to run, 0 cached"), std::string::npos) << evolve.output;
+
+  const auto rows = read_lines(run / "validation" / "trials.csv");
+  ASSERT_EQ(rows.size(), 9u) << "a header and a row per gait and trial";
+  std::set<std::string> folders;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    folders.insert(rows[i].substr(0, rows[i].rfind(',')));
+    EXPECT_EQ(rows[i].back(), ',') << "every trial ran: " << rows[i];
+  }
+  EXPECT_EQ(folders.size(), 8u);
+  for (const auto& entry : std::filesystem::directory_iterator(run / "validation")) {
+    if (!entry.is_directory()) continue;
+    const toml::table params = toml::parse_file((entry.path() / "params.toml").string());
+    const double length_s = params["trial"]["length_s"].value<double>().value();
+    EXPECT_TRUE(length_s == 1.0 || length_s == 1.5) << entry.path();
+    const double yaw_deg = params["trial"]["start"][2].value<double>().value();
+    EXPECT_TRUE(yaw_deg != 0.0 && std::abs(yaw_deg) <= 5.0) << entry.path();
+    EXPECT_TRUE(std::filesystem::exists(entry.path() / "fitness.toml")) << entry.path();
+  }
+  const std::string best = read_text(run / "best.md");
+  EXPECT_NE(best.find("## Validation"), std::string::npos) << best;
+  const bool any_passed = best.find("| yes |") != std::string::npos;
+  EXPECT_EQ(std::filesystem::exists(run / "best-validated.toml"), any_passed) << best;
+
+  // Nothing passes a drift limit of 0 degrees; the trials themselves are cached.
+  std::string text = read_text(run / "config.toml");
+  text.replace(text.find("starts = 2"), 10, "starts = 2\nmax_drift_deg = 0.0");
+  write_text(run / "config.toml", text);
+  const ProgramRun again = run_program({evolve_program(), "--resume", run.string(), "--workers", "2"}, dir.path(), 120);
+  ASSERT_TRUE(again.exit.success()) << again.output;
+  EXPECT_NE(again.output.find("8 cached"), std::string::npos) << again.output;
+  EXPECT_FALSE(std::filesystem::exists(run / "best-validated.toml"));
+  EXPECT_NE(read_text(run / "best.md").find("No gait passed every validation trial"), std::string::npos);
 }
 
 }  // namespace

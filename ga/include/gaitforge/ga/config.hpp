@@ -35,6 +35,17 @@ struct EvaluationSettings {
   std::size_t workers = 0;                // 0: one per core
 };
 
+// [validation]: after the run, its best distinct gaits re-run over longer trials from perturbed
+// starts (validation.hpp).
+struct ValidationSettings {
+  std::size_t gaits = 0;                     // how many of the best distinct gaits; 0: no validation
+  std::vector<double> lengths_s{20.0, 30.0}; // trial lengths, each from every start
+  std::size_t starts = 3;                    // perturbed starts per length
+  double position_m = 0.1;                   // start x and y moved uniformly within +-
+  double yaw_deg = 5.0;                      // start yaw turned uniformly within +-
+  double max_drift_deg = 15.0;               // a gait passes when no trial falls and drifts more
+};
+
 struct RunConfig {
   std::string algorithm = "paper-ga";
   PaperGaSettings ga;
@@ -51,6 +62,7 @@ struct RunConfig {
   EvaluationSettings evaluation;
   std::vector<std::string> row_labels;    // [results] names of the rows of best.md
   SlurmSettings slurm;                    // [slurm]: used by --executor slurm
+  ValidationSettings validation;          // [validation]
 };
 
 // Overrides from the command line, kept in the run folder so --resume applies them again.
@@ -64,8 +76,8 @@ struct RunOverrides {
   std::vector<Genome> initial;  // --initial FILE: the genes of params files, read when given
 };
 
-// A relative `family` path is read from `base_dir`; `family_file`, when given, is read instead of
-// the path the config names (a run folder keeps its own copy).
+// A relative `family` path is read from `base_dir`; `family_file`, when given, is the family of
+// the run whatever the config names (`family` or [genes]): --family, and a run folder's own copy.
 Expected<RunConfig> parse_run_config(std::string_view text, std::string_view source_name,
                                      const std::filesystem::path& base_dir = ".",
                                      const std::optional<std::filesystem::path>& family_file = std::nullopt);

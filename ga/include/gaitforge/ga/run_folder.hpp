@@ -18,6 +18,9 @@ struct RunFolder {
   std::filesystem::path generations() const { return root / "generations.csv"; }
   std::filesystem::path best_gait() const { return root / "best.toml"; }
   std::filesystem::path best_table() const { return root / "best.md"; }
+  // The best gait that passed every validation trial; validation/ holds those trials.
+  std::filesystem::path best_validated_gait() const { return root / "best-validated.toml"; }
+  std::filesystem::path validation() const { return root / "validation"; }
   std::filesystem::path programs() const { return root / "bin"; }  // the run's copies of its programs
   std::filesystem::path generation_dir(std::size_t generation) const;
   std::filesystem::path individual_dir(std::size_t generation, std::size_t individual) const;
