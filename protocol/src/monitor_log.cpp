@@ -8,16 +8,15 @@ namespace gaitforge::protocol {
 
 namespace {
 
-std::string line_error(const std::string& path, std::size_t line, std::size_t byte, std::string_view reason) {
-  return path + " line " + std::to_string(line) + " byte " + std::to_string(byte) + ": " + std::string(reason);
+Error line_error(const std::string& path, std::size_t line, std::size_t byte, std::string_view reason) {
+  return Error{path + " line " + std::to_string(line) + " byte " + std::to_string(byte) + ": " + std::string(reason)};
 }
 
 }  // namespace
 
-std::variant<MonitorLogReader, std::string> MonitorLogReader::open(const std::string& path,
-                                                                   const MonitorOptions& options) {
+Expected<MonitorLogReader> MonitorLogReader::open(const std::string& path, const MonitorOptions& options) {
   std::ifstream file(path, std::ios::binary);
-  if (!file) return path + ": " + std::strerror(errno);
+  if (!file) return Error{path + ": " + std::strerror(errno)};
   std::vector<MonitorLogLine> lines;
   MonitorScene scene;
   std::string text;
@@ -44,7 +43,7 @@ std::variant<MonitorLogReader, std::string> MonitorLogReader::open(const std::st
     lines.push_back({offset, static_cast<std::uint32_t>(text.size()), frame->kind, time_s});
     offset += text.size() + (ended ? 1 : 0);
   }
-  if (lines.empty()) return path + ": empty log (no line)";
+  if (lines.empty()) return Error{path + ": empty log (no line)"};
   file.clear();
   return MonitorLogReader(path, std::move(file), std::move(lines), options);
 }

@@ -59,8 +59,8 @@ std::variant<Settings, EarlyExit> parse_command_line(int argc, const char* const
     return EarlyExit{code, code == 0 ? out.str() : err.str() + out.str()};
   }
   if (!config_path.empty()) {
-    if (auto error = apply_config_file(config_path, settings)) {
-      return EarlyExit{2, "gaitforge-server: " + *error + "\n"};
+    if (const Status applied = apply_config_file(config_path, settings); !applied) {
+      return EarlyExit{2, "gaitforge-server: " + std::string(applied.error().message()) + "\n"};
     }
   }
   if (no_referee) settings.rules.referee = false;

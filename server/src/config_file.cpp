@@ -107,12 +107,12 @@ std::string where(const std::string& source, const toml::node& node) {
 }
 
 // Stores `node` into `key`'s target, or says why it cannot.
-std::optional<std::string> store(const toml::node& node, const Key& key) {
+Status store(const toml::node& node, const Key& key) {
   return std::visit(
-      [&](auto* out) -> std::optional<std::string> {
+      [&](auto* out) -> Status {
         using T = std::remove_pointer_t<decltype(out)>;
         if constexpr (std::is_same_v<T, bool>) {
-          if (!node.is_boolean()) return "expected true or false";
+          if (!node.is_boolean()) return Error{"expected true or false"};
           *out = node.as_boolean()->get();
         } else if constexpr (std::is_same_v<T, double>) {
           if (node.is_integer()) {
@@ -120,30 +120,29 @@ std::optional<std::string> store(const toml::node& node, const Key& key) {
           } else if (node.is_floating_point()) {
             *out = node.as_floating_point()->get();
           } else {
-            return "expected a number";
+            return Error{"expected a number"};
           }
-          if (!std::isfinite(*out) || *out < 0) return "expected a finite number >= 0";
+          if (!std::isfinite(*out) || *out < 0) return Error{"expected a finite number >= 0"};
         } else {
-          if (!node.is_integer()) return "expected an integer";
+          if (!node.is_integer()) return Error{"expected an integer"};
           const std::int64_t v = node.as_integer()->get();
           const std::int64_t max = std::min<std::int64_t>(key.max_integer, std::numeric_limits<T>::max());
-          if (v < 0 || v > max) return fmt::format("expected an integer in [0, {}]", max);
+          if (v < 0 || v > max) return Error{fmt::format("expected an integer in [0, {}]", max)};
           *out = static_cast<T>(v);
         }
-        return std::nullopt;
+        return success();
       },
       key.target);
 }
 
 }  // namespace
 
-std::optional<std::string> apply_config_text(std::string_view text, const std::string& source_name,
-                                             Settings& settings) {
+Status apply_config_text(std::string_view text, const std::string& source_name, Settings& settings) {
   toml::table root;
   try {
     root = toml::parse(text, source_name);
   } catch (const toml::parse_error& e) {
-    return fmt::format("{}:{}: {}", source_name, e.source().begin.line, e.description());
+    return Error{fmt::format("{}:{}: {}", source_name, e.source().begin.line, e.description())};
   }
   const auto sections = sections_of(settings);
   for (const auto& [section_name, section_node] : root) {
@@ -151,32 +150,32 @@ std::optional<std::string> apply_config_text(std::string_view text, const std::s
     const auto section = std::find_if(sections.begin(), sections.end(),
                                       [&](const Section& s) { return s.name == wanted_section; });
     if (section == sections.end()) {
-      return fmt::format("{}: unknown section [{}]", where(source_name, section_node), section_name.str());
+      return Error{fmt::format("{}: unknown section [{}]", where(source_name, section_node), section_name.str())};
     }
     const toml::table* table = section_node.as_table();
     if (table == nullptr) {
-      return fmt::format("{}: [{}] must be a table", where(source_name, section_node), section_name.str());
+      return Error{fmt::format("{}: [{}] must be a table", where(source_name, section_node), section_name.str())};
     }
     for (const auto& [key_name, value] : *table) {
       const std::string_view wanted_key = key_name.str();
       const auto key = std::find_if(section->keys.begin(), section->keys.end(),
                                     [&](const Key& k) { return k.name == wanted_key; });
       if (key == section->keys.end()) {
-        return fmt::format("{}: [{}] {}: unknown key", where(source_name, value), section_name.str(),
-                           key_name.str());
+        return Error{fmt::format("{}: [{}] {}: unknown key", where(source_name, value), section_name.str(),
+                                 key_name.str())};
       }
-      if (auto error = store(value, *key)) {
-        return fmt::format("{}: [{}] {}: {}", where(source_name, value), section_name.str(),
-                           key_name.str(), *error);
+      if (const Status stored = store(value, *key); !stored) {
+        return Error{fmt::format("{}: [{}] {}: {}", where(source_name, value), section_name.str(),
+                                 key_name.str(), stored.error().message())};
       }
     }
   }
-  return std::nullopt;
+  return success();
 }
 
-std::optional<std::string> apply_config_file(const std::string& path, Settings& settings) {
+Status apply_config_file(const std::string& path, Settings& settings) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return fmt::format("{}: cannot open the file", path);
+  if (!in) return Error{fmt::format("{}: cannot open the file", path)};
   std::ostringstream text;
   text << in.rdbuf();
   return apply_config_text(text.str(), path, settings);

@@ -6,10 +6,10 @@
 
 namespace gaitforge::server {
 
-std::variant<std::unique_ptr<MonitorLogWriter>, std::string> MonitorLogWriter::open(
-    const MonitorLogSettings& settings, int monitor_interval_cycles) {
+Expected<std::unique_ptr<MonitorLogWriter>> MonitorLogWriter::open(const MonitorLogSettings& settings,
+                                                                  int monitor_interval_cycles) {
   std::ofstream file(settings.path, std::ios::binary | std::ios::trunc);
-  if (!file) return "--monitor-log " + settings.path + ": " + std::strerror(errno);
+  if (!file) return Error{"--monitor-log " + settings.path + ": " + std::strerror(errno)};
   const int step = settings.every_frame ? monitor_interval_cycles : settings.step_cycles;
   return std::unique_ptr<MonitorLogWriter>(
       new MonitorLogWriter(std::move(file), std::max(1, step), settings.full_interval_s));

@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 #include <string_view>
-#include <variant>
 
+#include "gaitforge/error/expected.hpp"
 #include "gaitforge/server/settings.hpp"
 
 namespace gaitforge::server {
@@ -16,8 +16,8 @@ namespace gaitforge::server {
 class MonitorLogWriter {
  public:
   // Creates (truncates) the file. A failure is a message naming the file.
-  static std::variant<std::unique_ptr<MonitorLogWriter>, std::string> open(const MonitorLogSettings& settings,
-                                                                           int monitor_interval_cycles);
+  static Expected<std::unique_ptr<MonitorLogWriter>> open(const MonitorLogSettings& settings,
+                                                          int monitor_interval_cycles);
 
   // True when cycle `cycle` gets a line.
   bool due(std::int64_t cycle) const { return cycle % step_cycles_ == 0; }

@@ -367,8 +367,8 @@ Expected<std::unique_ptr<Server>> Server::create(const Settings& settings) {
   if (Status opened = open(impl->monitor_acceptor, settings.network.monitor_port, "monitor"); !opened) return opened.error();
   if (!settings.monitor_log.path.empty()) {
     auto writer = MonitorLogWriter::open(settings.monitor_log, settings.timing.monitor_interval_cycles);
-    if (auto* message = std::get_if<std::string>(&writer)) return Error{*message};
-    impl->monitor_log = std::move(std::get<std::unique_ptr<MonitorLogWriter>>(writer));
+    if (!writer.ok()) return writer.error();
+    impl->monitor_log = std::move(writer).value();
   }
   return std::unique_ptr<Server>(new Server(std::move(impl)));
 }

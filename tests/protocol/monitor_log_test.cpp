@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <variant>
 
 #include <unistd.h>
 
@@ -35,14 +34,14 @@ class TempLog {
 
 MonitorLogReader open_ok(const std::string& path) {
   auto opened = MonitorLogReader::open(path);
-  if (auto* message = std::get_if<std::string>(&opened)) ADD_FAILURE() << *message;
-  return std::move(std::get<MonitorLogReader>(opened));
+  if (!opened.ok()) ADD_FAILURE() << opened.error().message();
+  return std::move(opened).value();
 }
 
 std::string open_error(const std::string& path) {
   auto opened = MonitorLogReader::open(path);
-  EXPECT_TRUE(std::holds_alternative<std::string>(opened)) << "the log opened";
-  return std::holds_alternative<std::string>(opened) ? std::get<std::string>(opened) : "";
+  EXPECT_FALSE(opened.ok()) << "the log opened";
+  return opened.ok() ? "" : std::string(opened.error().message());
 }
 
 // The world transforms and game state of two scenes agree.

@@ -234,8 +234,8 @@ TEST(ServerAgentPort, RealTimeModeSendsPerceptsWithoutWaitingForSyn) {
 // exactly where asked whatever the seed, and every See carries mypos, myorien and ballpos.
 std::vector<protocol::Vision> beamed_agents_vision(std::uint64_t seed) {
   Settings settings = test_settings();
-  const auto error = apply_config_file(GAITFORGE_SOURCE_DIR "/configs/server/optimisation.toml", settings);
-  EXPECT_FALSE(error.has_value()) << *error;
+  const Status applied = apply_config_file(GAITFORGE_SOURCE_DIR "/configs/server/optimisation.toml", settings);
+  EXPECT_TRUE(applied.ok()) << applied.error().message();
   settings.seed = seed;
   RunningServer server(settings);
   TcpClient agent(server.agent_port());

@@ -8,7 +8,7 @@ namespace {
 
 TEST(ServerConfigFile, SetsEverySection) {
   Settings settings;
-  const auto error = apply_config_text(R"(
+  const Status applied = apply_config_text(R"(
 [noise]
 beam_xy_m = 0
 [senses]
@@ -23,7 +23,7 @@ length_m = 9
 sync_timeout_s = 2.5
 max_frame_bytes = 4096
 )", "t.toml", settings);
-  ASSERT_FALSE(error.has_value()) << *error;
+  ASSERT_TRUE(applied.ok()) << applied.error().message();
   EXPECT_EQ(settings.noise.beam_noise_xy_m, 0.0);
   EXPECT_TRUE(settings.senses.my_pos);
   EXPECT_FALSE(settings.senses.my_orien);
@@ -37,43 +37,43 @@ max_frame_bytes = 4096
 
 TEST(ServerConfigFile, ErrorsNameFileLineAndKey) {
   Settings settings;
-  auto error = apply_config_text("[rules]\n\nreferee = 3\n", "s.toml", settings);
-  ASSERT_TRUE(error.has_value());
-  EXPECT_EQ(*error, "s.toml:3: [rules] referee: expected true or false");
-  error = apply_config_text("[noise]\nbeam_xy = 0.1\n", "s.toml", settings);
-  EXPECT_EQ(*error, "s.toml:2: [noise] beam_xy: unknown key");
-  error = apply_config_text("[nois]\nbeam_xy_m = 0.1\n", "s.toml", settings);
-  EXPECT_EQ(*error, "s.toml:1: unknown section [nois]");
-  error = apply_config_text("[field]\nlength_m = \n", "s.toml", settings);
-  ASSERT_TRUE(error.has_value());
-  EXPECT_EQ(error->rfind("s.toml:2:", 0), 0u) << *error;
+  Status applied = apply_config_text("[rules]\n\nreferee = 3\n", "s.toml", settings);
+  ASSERT_FALSE(applied.ok());
+  EXPECT_EQ(applied.error().message(), "s.toml:3: [rules] referee: expected true or false");
+  applied = apply_config_text("[noise]\nbeam_xy = 0.1\n", "s.toml", settings);
+  EXPECT_EQ(applied.error().message(), "s.toml:2: [noise] beam_xy: unknown key");
+  applied = apply_config_text("[nois]\nbeam_xy_m = 0.1\n", "s.toml", settings);
+  EXPECT_EQ(applied.error().message(), "s.toml:1: unknown section [nois]");
+  applied = apply_config_text("[field]\nlength_m = \n", "s.toml", settings);
+  ASSERT_FALSE(applied.ok());
+  EXPECT_EQ(applied.error().message().rfind("s.toml:2:", 0), 0u) << applied.error().message();
 }
 
 TEST(ServerConfigFile, IntegersOutsideTheirTypeOrBoundAreRejected) {
   Settings settings;
   // 2^31 would wrap an int to its most negative value: every contact a touching foul.
-  auto error = apply_config_text("[rules]\nmax_touch_group_size = 2147483648\n", "i.toml", settings);
-  ASSERT_TRUE(error.has_value());
-  EXPECT_EQ(*error, "i.toml:2: [rules] max_touch_group_size: expected an integer in [0, 2147483647]");
+  Status applied = apply_config_text("[rules]\nmax_touch_group_size = 2147483648\n", "i.toml", settings);
+  ASSERT_FALSE(applied.ok());
+  EXPECT_EQ(applied.error().message(), "i.toml:2: [rules] max_touch_group_size: expected an integer in [0, 2147483647]");
   EXPECT_EQ(settings.rules.max_touch_group_size, 2);
-  error = apply_config_text("[rules]\nmax_num_safe_reposition_attempts = 10001\n", "i.toml", settings);
-  ASSERT_TRUE(error.has_value());
-  EXPECT_EQ(*error, "i.toml:2: [rules] max_num_safe_reposition_attempts: expected an integer in [0, 10000]");
-  error = apply_config_text("[rules]\nmax_num_safe_reposition_attempts = 10000\n"
+  applied = apply_config_text("[rules]\nmax_num_safe_reposition_attempts = 10001\n", "i.toml", settings);
+  ASSERT_FALSE(applied.ok());
+  EXPECT_EQ(applied.error().message(), "i.toml:2: [rules] max_num_safe_reposition_attempts: expected an integer in [0, 10000]");
+  applied = apply_config_text("[rules]\nmax_num_safe_reposition_attempts = 10000\n"
                             "max_players_inside_own_area = 2147483647\n[limits]\nmax_frame_bytes = 4294967295\n",
                             "i.toml", settings);
-  ASSERT_FALSE(error.has_value()) << *error;
+  ASSERT_TRUE(applied.ok()) << applied.error().message();
   EXPECT_EQ(settings.rules.max_num_safe_reposition_attempts, 10000);
   EXPECT_EQ(settings.network.max_frame_bytes, 4294967295u);
-  error = apply_config_text("[limits]\nmax_frame_bytes = 4294967296\n", "i.toml", settings);
-  ASSERT_TRUE(error.has_value());
-  EXPECT_EQ(*error, "i.toml:2: [limits] max_frame_bytes: expected an integer in [0, 4294967295]");
+  applied = apply_config_text("[limits]\nmax_frame_bytes = 4294967296\n", "i.toml", settings);
+  ASSERT_FALSE(applied.ok());
+  EXPECT_EQ(applied.error().message(), "i.toml:2: [limits] max_frame_bytes: expected an integer in [0, 4294967295]");
 }
 
 TEST(ServerConfigFile, TheShippedDefaultFileIsValidAndHoldsTheDefaults) {
   Settings settings;
-  const auto error = apply_config_file(GAITFORGE_SOURCE_DIR "/configs/server/default.toml", settings);
-  ASSERT_FALSE(error.has_value()) << *error;
+  const Status applied = apply_config_file(GAITFORGE_SOURCE_DIR "/configs/server/default.toml", settings);
+  ASSERT_TRUE(applied.ok()) << applied.error().message();
   const Settings defaults;
   EXPECT_EQ(settings.rules.half_time_s, defaults.rules.half_time_s);
   EXPECT_EQ(settings.noise.beam_noise_angle_deg, defaults.noise.beam_noise_angle_deg);
@@ -82,7 +82,7 @@ TEST(ServerConfigFile, TheShippedDefaultFileIsValidAndHoldsTheDefaults) {
 
 TEST(ServerConfigFile, TheAutomaticRefereesParametersAreSettable) {
   Settings settings;
-  const auto error = apply_config_text(R"(
+  const Status applied = apply_config_text(R"(
 [rules]
 use_charging = false
 charging_min_speed_m_s = 0.5
@@ -94,7 +94,7 @@ foul_hold_s = 1
 max_num_safe_reposition_attempts = 7
 pass_mode_score_wait_s = 5
 )", "r.toml", settings);
-  ASSERT_FALSE(error.has_value()) << *error;
+  ASSERT_TRUE(applied.ok()) << applied.error().message();
   EXPECT_FALSE(settings.rules.use_charging);
   EXPECT_EQ(settings.rules.charging_min_speed_m_s, 0.5);
   EXPECT_EQ(settings.rules.charging_immunity_s, 2.0);
@@ -106,7 +106,7 @@ pass_mode_score_wait_s = 5
   EXPECT_EQ(settings.rules.pass_mode_score_wait_s, 5.0);
 
   Settings shipped;
-  ASSERT_FALSE(apply_config_file(GAITFORGE_SOURCE_DIR "/configs/server/default.toml", shipped).has_value());
+  ASSERT_TRUE(apply_config_file(GAITFORGE_SOURCE_DIR "/configs/server/default.toml", shipped).ok());
   const RuleSettings defaults;
   EXPECT_EQ(shipped.rules.charging_min_ball_speed_angle_deg, defaults.charging_min_ball_speed_angle_deg);
   EXPECT_EQ(shipped.rules.charging_min_coll_ball_dist_m, defaults.charging_min_coll_ball_dist_m);

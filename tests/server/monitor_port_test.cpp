@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <variant>
 
 #include <unistd.h>
 
@@ -299,8 +298,8 @@ std::string temp_log_path(const std::string& name) {
 
 protocol::MonitorLogReader open_log(const std::string& path) {
   auto opened = protocol::MonitorLogReader::open(path);
-  if (auto* message = std::get_if<std::string>(&opened)) ADD_FAILURE() << *message;
-  return std::move(std::get<protocol::MonitorLogReader>(opened));
+  if (!opened.ok()) ADD_FAILURE() << opened.error().message();
+  return std::move(opened).value();
 }
 
 // Live monitor frames of a watched run: the connect frame, then one per second cycle (cycle 2i

@@ -44,8 +44,8 @@ std::variant<std::unique_ptr<Viewer>, std::string> Viewer::create(const ViewerOp
     impl->live.emplace(impl->io, impl->state, options.server_host, options.server_port, options.reconnect_s);
   } else {
     auto log = protocol::MonitorLogReader::open(options.log_path);
-    if (auto* message = std::get_if<std::string>(&log)) return *message;
-    impl->player.emplace(impl->io, impl->state, std::move(std::get<protocol::MonitorLogReader>(log)));
+    if (!log.ok()) return std::string(log.error().message());
+    impl->player.emplace(impl->io, impl->state, std::move(log).value());
     impl->state.set_command_handler([player = &*impl->player](std::string_view text) { player->command(text); });
   }
   impl->state.publish(MessageKind::hello, std::make_shared<const std::string>(hello_message(live)));

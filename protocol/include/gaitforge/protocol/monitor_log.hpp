@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <fstream>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "gaitforge/protocol/monitor.hpp"
@@ -27,8 +26,7 @@ class MonitorLogReader {
   // Reads and checks every line: each must parse as a monitor frame, the first must be full, and
   // every delta must fit the tree of the full frame before it. A failure is a message naming
   // the file, the line (1-based) and the byte within it.
-  static std::variant<MonitorLogReader, std::string> open(const std::string& path,
-                                                          const MonitorOptions& options = {});
+  static Expected<MonitorLogReader> open(const std::string& path, const MonitorOptions& options = {});
 
   const std::string& path() const { return path_; }
   const std::vector<MonitorLogLine>& lines() const { return lines_; }

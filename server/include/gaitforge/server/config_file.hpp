@@ -2,20 +2,20 @@
 // [limits]; see configs/server/default.toml for every key with its unit.
 #pragma once
 
-#include <optional>
 #include <string>
+#include <string_view>
 
+#include "gaitforge/error/expected.hpp"
 #include "gaitforge/server/settings.hpp"
 
 namespace gaitforge::server {
 
-// Applies the file's values on top of `settings`. On failure returns a message naming the
+// Applies the file's values on top of `settings`. A failure is an error whose message names the
 // file, the line and the key ("server.toml:7: [rules] half_time_s: expected a number");
 // `settings` may then be partly updated.
-std::optional<std::string> apply_config_file(const std::string& path, Settings& settings);
+Status apply_config_file(const std::string& path, Settings& settings);
 
 // The same for TOML text already in memory; `source_name` stands for the file in messages.
-std::optional<std::string> apply_config_text(std::string_view text, const std::string& source_name,
-                                             Settings& settings);
+Status apply_config_text(std::string_view text, const std::string& source_name, Settings& settings);
 
 }  // namespace gaitforge::server
