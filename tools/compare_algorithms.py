@@ -11,7 +11,6 @@ generations; the paper's GA (elites and repeated genomes are not evaluated again
 has spent the budget. Evaluations count in (generation, individual) order, which does not
 depend on the number of workers."""
 import argparse
-import csv
 import math
 import re
 import statistics
@@ -20,10 +19,7 @@ import sys
 import tomllib
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from run_logs import best_gait_figures, best_so_far, evaluations, plot_best_so_far
 
 ALGORITHMS = ["paper-ga", "cmaes", "xnes", "pso", "de"]
 
@@ -75,52 +71,6 @@ def run(args, algorithm, seed, config, elites):
     return folder
 
 
-def evaluations(folder, budget):
-    """The run's first `budget` evaluations as (generation, individual, fitness), in order."""
-    with open(folder / "evaluations.csv", newline="") as f:
-        rows = [(int(r["generation"]), int(r["individual"]), float(r["fitness"])) for r in csv.DictReader(f)]
-    return sorted(rows)[:budget]
-
-
-def best_so_far(rows):
-    best, out = math.inf, []
-    for _, _, fitness in rows:
-        best = min(best, fitness)
-        out.append(best)
-    return out
-
-
-def best_gait_figures(folder, rows):
-    generation, individual, fitness = min(rows, key=lambda r: r[2])
-    path = folder / f"gen-{generation:03d}" / f"ind-{individual:03d}" / "fitness.toml"
-    with open(path, "rb") as f:
-        figures = tomllib.load(f)
-    return fitness, figures.get("speed_m_s", math.nan), bool(figures.get("fell", False))
-
-
-def plot(curves, budget, png):
-    """One panel per algorithm: median, min-max band and every seed's curve."""
-    fig, axes = plt.subplots(1, len(curves), figsize=(2.3 * len(curves), 3.2), dpi=90, sharey=True, squeeze=False)
-    for ax, (algorithm, runs) in zip(axes[0], curves.items()):
-        length = min(len(r) for r in runs)
-        x = range(1, length + 1)
-        columns = [[r[i] for r in runs] for i in range(length)]
-        ax.fill_between(x, [min(c) for c in columns], [max(c) for c in columns], alpha=0.25, color="tab:blue")
-        for r in runs:
-            ax.plot(x, r[:length], color="tab:blue", linewidth=0.6, alpha=0.6)
-        ax.plot(x, [statistics.median(c) for c in columns], color="black", linewidth=1.6, label="median")
-        ax.set_title(algorithm)
-        ax.set_xlim(1, budget)
-        ax.set_xlabel("evaluations")
-        ax.grid(alpha=0.3)
-    axes[0][0].set_ylabel("best fitness so far")
-    axes[0][0].legend(loc="upper right", fontsize="small")
-    fig.suptitle(f"best-so-far fitness (dBall + θ, + fall penalty): median, range and each of {len(runs)} seeds",
-                 fontsize="medium")
-    fig.tight_layout()
-    fig.savefig(png)
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--out", type=Path, required=True, help="folder for the runs")
@@ -147,7 +97,8 @@ def main():
             rows = evaluations(folder, args.budget)
             curves.setdefault(algorithm, []).append(best_so_far(rows))
             table.append((algorithm, seed, len(rows)) + best_gait_figures(folder, rows))
-    plot(curves, args.budget, args.plot or args.out / "comparison.png")
+    plot_best_so_far(curves, args.budget, args.plot or args.out / "comparison.png",
+                     f"best-so-far fitness (dBall + θ, + fall penalty): median, range and each of {len(args.seeds)} seeds")
 
     print("| algorithm | seed | evaluations | best fitness | forward speed (m/s) | fall-free |")
     print("|---|---|---|---|---|---|")
