@@ -8,6 +8,9 @@ add_library(gaitforge_agent
   src/joint_controller.cpp
   src/fitness.cpp
   src/walk_path.cpp
+  src/support_polygon.cpp
+  src/zmp_filter.cpp
+  src/foot_support.cpp
   src/ground_truth.cpp
   src/trace_writer.cpp
   src/ground_truth_tracker.cpp

@@ -61,9 +61,14 @@ std::string fitness_kind_names() {
 }
 
 double walk_fitness(const TrialOutcome& outcome, const FitnessSettings& settings, double fall_penalty) {
-  return paper_fitness(outcome.d_ball_m, outcome.theta_rad_s, outcome.fell, fall_penalty) +
-         settings.heading_drift_weight_per_rad * outcome.heading_drift_max_deg * (std::numbers::pi / 180.0) +
-         settings.lateral_deviation_weight_per_m * outcome.lateral_deviation_m;
+  double fitness = paper_fitness(outcome.d_ball_m, outcome.theta_rad_s, outcome.fell, fall_penalty) +
+                   settings.heading_drift_weight_per_rad * outcome.heading_drift_max_deg * (std::numbers::pi / 180.0) +
+                   settings.lateral_deviation_weight_per_m * outcome.lateral_deviation_m;
+  // Only a weight given adds the term, so a trial without a margin (no ground truth) stays scored.
+  if (settings.support_margin_weight_per_m > 0.0 && !std::isnan(outcome.support_margin_min_m)) {
+    fitness += settings.support_margin_weight_per_m * std::max(0.0, -outcome.support_margin_min_m);
+  }
+  return fitness;
 }
 
 double paper_fitness(double d_ball_m, double theta_rad_s, bool fell, double fall_penalty) {
@@ -78,7 +83,8 @@ Status write_fitness_file(const std::filesystem::path& path, const TrialOutcome&
     if (!out) return Error{fmt::format("{}: cannot write the fitness file", temporary.string())};
     out << fmt::format(
         "# gaitforge-agent trial result: fitness = d_ball_m + theta_rad_s (+ fall_penalty if fell)\n"
-        "# (+ the [fitness] weights times heading_drift_max_deg in rad and lateral_deviation_m)\n"
+        "# (+ the [fitness] weights times heading_drift_max_deg in rad, lateral_deviation_m and\n"
+        "# how far the ZMP left the support polygon, max(0, -support_margin_min_m))\n"
         "fitness = {:.17g}\n"
         "d_ball_m = {:.17g}\n"
         "theta_rad_s = {:.17g}\n"
@@ -91,10 +97,12 @@ Status write_fitness_file(const std::filesystem::path& path, const TrialOutcome&
         "forward_speed_m_s = {:.17g}\n"
         "heading_drift_deg = {:.17g}\n"
         "heading_drift_max_deg = {:.17g}\n"
-        "lateral_deviation_m = {:.17g}\n",
+        "lateral_deviation_m = {:.17g}\n"
+        "support_margin_min_m = {:.17g}\n",
         outcome.fitness, outcome.d_ball_m, outcome.theta_rad_s, outcome.fell ? "true" : "false",
         outcome.fell_at_s, outcome.distance_m, outcome.speed_m_s, outcome.sim_time_s, outcome.forward_m,
-        outcome.forward_speed_m_s, outcome.heading_drift_deg, outcome.heading_drift_max_deg, outcome.lateral_deviation_m);
+        outcome.forward_speed_m_s, outcome.heading_drift_deg, outcome.heading_drift_max_deg, outcome.lateral_deviation_m,
+        outcome.support_margin_min_m);
     out.flush();
     if (!out) return Error{fmt::format("{}: write failed", temporary.string())};
   }

@@ -72,7 +72,8 @@ ControlSettings read_control(const Reader& reader, const toml::table& table) {
 }
 
 FitnessSettings read_fitness(const Reader& reader, const toml::table& table) {
-  reader.only_keys(table, "fitness", {"kind", "heading_drift_weight_per_rad", "lateral_deviation_weight_per_m"});
+  reader.only_keys(table, "fitness",
+                   {"kind", "heading_drift_weight_per_rad", "lateral_deviation_weight_per_m", "support_margin_weight_per_m"});
   FitnessSettings fitness;
   if (table.contains("kind")) {
     const std::string kind = reader.string_in(table, "fitness", "kind");
@@ -85,11 +86,16 @@ FitnessSettings read_fitness(const Reader& reader, const toml::table& table) {
       reader.number_in(table, "fitness", "heading_drift_weight_per_rad", fitness.heading_drift_weight_per_rad);
   fitness.lateral_deviation_weight_per_m =
       reader.number_in(table, "fitness", "lateral_deviation_weight_per_m", fitness.lateral_deviation_weight_per_m);
+  fitness.support_margin_weight_per_m =
+      reader.number_in(table, "fitness", "support_margin_weight_per_m", fitness.support_margin_weight_per_m);
   if (fitness.heading_drift_weight_per_rad < 0.0) {
     reader.fail(table.get("heading_drift_weight_per_rad"), "fitness.heading_drift_weight_per_rad", "must be >= 0");
   }
   if (fitness.lateral_deviation_weight_per_m < 0.0) {
     reader.fail(table.get("lateral_deviation_weight_per_m"), "fitness.lateral_deviation_weight_per_m", "must be >= 0");
+  }
+  if (fitness.support_margin_weight_per_m < 0.0) {
+    reader.fail(table.get("support_margin_weight_per_m"), "fitness.support_margin_weight_per_m", "must be >= 0");
   }
   return fitness;
 }

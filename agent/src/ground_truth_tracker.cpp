@@ -81,9 +81,11 @@ GroundTruth GroundTruthTracker::read(protocol::FieldSide side, int unum) {
   if (at.bodies.size() == bodies.size() && at.torso == at.bodies.front()) {
     Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
     double mass = 0.0;
+    pose.bodies.reserve(bodies.size());
     for (std::size_t i = 0; i < bodies.size(); ++i) {
-      const Eigen::Vector3d centre = position_of(nodes[at.bodies[i]].world);
-      weighted += bodies[i].mass_kg * centre;
+      const protocol::Matrix4& world = nodes[at.bodies[i]].world;
+      pose.bodies.push_back({position_of(world), rotation_of(world)});
+      weighted += bodies[i].mass_kg * pose.bodies.back().centre_m;
       mass += bodies[i].mass_kg;
     }
     if (mass > 0.0) pose.centre_of_mass_m = weighted / mass;

@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
 
   Status ran = run_trial(trial, address, {}, &stop);
   if (trace) {
-    Status closed = trace->close();
+    Status closed = trial.close_trace();
     if (!closed.ok()) return fail(closed.error().message());
   }
   if (stop.check() != 0) return stopped(stop.received());

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "gaitforge/agent/support_polygon.hpp"
 #include "gaitforge/protocol/effector.hpp"
 #include "gaitforge/protocol/trainer.hpp"
 
@@ -70,7 +71,12 @@ std::string Trial::opening_frame() const {
 Status Trial::on_monitor_frame(std::string_view frame) {
   Status applied = tracker_.apply(frame);
   if (!applied.ok()) return applied;
-  if (unum_ && side_) truth_ = tracker_.read(*side_, *unum_);
+  if (!unum_ || !side_) return success();
+  truth_ = tracker_.read(*side_, *unum_);
+  truth_frame_ = static_cast<std::uint64_t>(tracker_.frames());
+  if (truth_.robot && truth_.robot->centre_of_mass_m) {
+    release_rows(zmp_filter_.add(truth_frame_, truth_.game_time_s, *truth_.robot->centre_of_mass_m));
+  }
   return success();
 }
 
@@ -86,7 +92,7 @@ Expected<CycleOutput> Trial::on_percept(std::string_view frame) {
   Status advanced = advance(out);
   if (!advanced.ok()) return advanced.error();
   if (phase_ != Phase::done) compose(out);
-  write_trace();
+  record_row();
   return out;
 }
 
@@ -150,6 +156,7 @@ Status Trial::advance(CycleOutput& out) {
       return success();
     case Phase::awaiting_body: {
       truth_ = tracker_.read(*side_, *unum_);
+      truth_frame_ = static_cast<std::uint64_t>(tracker_.frames());
       if (!truth_.robot) {
         if (waited > kBodyTimeoutCycles) {
           return Error{fmt::format("the monitor stream never showed this robot ({} team, unum {}) in {} percepts ({} monitor frames)",
@@ -277,6 +284,7 @@ TrialOutcome Trial::outcome() const {
     result.forward_m = result.forward_speed_m_s = kNaN;
     result.heading_drift_deg = result.heading_drift_max_deg = result.lateral_deviation_m = kNaN;
   }
+  result.support_margin_min_m = support_margin_min_m_;
   result.fitness = walk_fitness(result, config_.gait.fitness, config_.gait.trial.fall_penalty);
   return result;
 }
@@ -301,18 +309,52 @@ void Trial::compose(CycleOutput& out) {
   protocol::write_agent_command(protocol::SynCommand{}, out.agent_frame);
 }
 
-void Trial::write_trace() {
-  if (trace_ == nullptr) return;
+void Trial::record_row() {
   TraceRow row;
   row.sim_time_s = now_s_;
   row.trial_time_s = trial_time_s();
   row.phase = to_string(phase_);
-  row.truth = tracker_.frames() > 0 ? &truth_ : nullptr;
+  row.has_truth = tracker_.frames() > 0;
+  if (row.has_truth) row.truth = truth_;
   row.gyro_deg_s = gyro_deg_s_;
-  row.target_deg = has_target_ ? &target_deg_ : nullptr;
-  row.measured_deg = &measured_deg_;
-  row.velocity_rad_s = &velocity_rad_s_;
-  trace_->write(row);
+  if (has_target_) row.target_deg = target_deg_;
+  row.measured_deg = measured_deg_;
+  row.velocity_rad_s = velocity_rad_s_;
+  row.support = foot_support(config_.robot_type, truth_.robot, percept_.force_resistance);
+  pending_rows_.emplace_back(row.has_truth ? truth_frame_ : 0, std::move(row));
+  release_rows(std::nullopt);
+}
+
+void Trial::release_rows(const std::optional<ZmpSample>& resolved) {
+  while (!pending_rows_.empty()) {
+    auto& [frame, row] = pending_rows_.front();
+    if (resolved && frame == resolved->frame) {
+      release_row(row, resolved->zmp_m);
+    } else if (!zmp_filter_.awaits(frame)) {
+      release_row(row, std::nullopt);
+    } else {
+      return;
+    }
+    pending_rows_.pop_front();
+  }
+}
+
+void Trial::release_row(TraceRow& row, std::optional<Eigen::Vector2d> zmp_m) {
+  row.zmp_m = zmp_m;
+  if (zmp_m && !row.support.polygon_m.empty()) {
+    row.support_margin_m = signed_distance_m(*zmp_m, row.support.polygon_m);
+    if (row.phase == to_string(Phase::gait) && (std::isnan(support_margin_min_m_) || *row.support_margin_m < support_margin_min_m_)) {
+      support_margin_min_m_ = *row.support_margin_m;
+    }
+  }
+  if (trace_ != nullptr) trace_->write(row);
+}
+
+Status Trial::close_trace() {
+  for (auto& [frame, row] : pending_rows_) release_row(row, std::nullopt);
+  pending_rows_.clear();
+  if (trace_ == nullptr) return success();
+  return trace_->close();
 }
 
 }  // namespace gaitforge::agent

@@ -179,7 +179,10 @@ Status read_trial(const ConfigReader& reader, const toml::table& trial, RunConfi
 
 Status read_fitness(const ConfigReader& reader, const toml::table& fitness, RunConfig& config) {
   // The agent defines these (agent/README.md); the run checks them before its first trial.
-  if (Status s = reader.only_known(fitness, "fitness", {"kind", "heading_drift_weight_per_rad", "lateral_deviation_weight_per_m"}); !s) {
+  if (Status s = reader.only_known(fitness, "fitness",
+                                   {"kind", "heading_drift_weight_per_rad", "lateral_deviation_weight_per_m",
+                                    "support_margin_weight_per_m"});
+      !s) {
     return s;
   }
   std::string kind;
@@ -188,6 +191,7 @@ Status read_fitness(const ConfigReader& reader, const toml::table& fitness, RunC
       reader.choice(fitness, "fitness", "kind", {"walk"}, kind),
       reader.number(fitness, "fitness", "heading_drift_weight_per_rad", weight, 0, 1e9),
       reader.number(fitness, "fitness", "lateral_deviation_weight_per_m", weight, 0, 1e9),
+      reader.number(fitness, "fitness", "support_margin_weight_per_m", weight, 0, 1e9),
   };
   for (Status& step : steps) {
     if (!step) return step;

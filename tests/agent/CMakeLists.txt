@@ -4,6 +4,7 @@ gaitforge_add_test(agent_tests
     gait_file_test.cpp
     gait_family_test.cpp
     walk_path_test.cpp
+    stability_test.cpp
     motion_plan_test.cpp
     joint_controller_test.cpp
     fitness_test.cpp

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -99,6 +100,51 @@ TEST_F(AgentEndToEnd, StandStillStaysUpAndScoresTheInitialDistance) {
   EXPECT_GT(rows, 550);
 }
 
+TEST_F(AgentEndToEnd, StandingStillTheZmpAndCentreOfPressureStayInsideTheFeet) {
+  ASSERT_EQ(run_agent(kGaits / "stand-still.toml"), 0) << slurp(dir_ / "agent.err");
+  const double margin_min_m = *fitness()["support_margin_min_m"].value<double>();
+  EXPECT_GT(margin_min_m, 0.03);  // the CoM 7 cm ahead of the heels, 9.5 cm from the outer edges
+  std::ifstream trace(dir_ / "trace.csv");
+  std::string line;
+  std::getline(trace, line);
+  std::map<std::string, std::size_t> at;
+  {
+    std::stringstream s(line);
+    std::size_t i = 0;
+    for (std::string name; std::getline(s, name, ',');) at[name] = i++;
+  }
+  for (const char* name : {"lfoot_yaw_deg", "rfoot_yaw_deg", "lfoot_force_n", "rfoot_force_n", "cop_x_m", "cop_y_m",
+                           "zmp_x_m", "zmp_y_m", "support_margin_m"}) {
+    ASSERT_TRUE(at.contains(name)) << name;
+  }
+  const double weight_n = 4.6071 * 9.81;
+  int rows_with_zmp = 0;
+  double smallest_margin_m = 1.0;
+  while (std::getline(trace, line)) {
+    if (line.find(",gait,") == std::string::npos) continue;
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    auto value = [&](const char* name) { return std::stod(cells.at(at[name])); };
+    EXPECT_NEAR(value("lfoot_force_n") + value("rfoot_force_n"), weight_n, 0.05 * weight_n) << line;
+    EXPECT_NEAR(value("lfoot_force_n"), value("rfoot_force_n"), 0.1 * weight_n);
+    EXPECT_NEAR(value("lfoot_yaw_deg"), 0.0, 2.0);
+    // The feet face +x: their soles (0.16 m along x, 0.08 m across) bound the centre of pressure.
+    const double feet_x_m = (value("lfoot_x_m") + value("rfoot_x_m")) / 2;
+    EXPECT_LT(std::abs(value("cop_x_m") - feet_x_m), 0.08);
+    EXPECT_LT(value("cop_y_m"), value("lfoot_y_m") + 0.04);
+    EXPECT_GT(value("cop_y_m"), value("rfoot_y_m") - 0.04);
+    if (cells.at(at["zmp_x_m"]).empty()) continue;
+    ++rows_with_zmp;
+    EXPECT_NEAR(value("zmp_x_m"), value("com_x_m"), 0.005);  // standing: no acceleration to speak of
+    EXPECT_NEAR(value("zmp_y_m"), value("com_y_m"), 0.005);
+    EXPECT_GT(value("support_margin_m"), 0.0);
+    smallest_margin_m = std::min(smallest_margin_m, value("support_margin_m"));
+  }
+  EXPECT_GT(rows_with_zmp, 480);  // all but the first and last few cycles of the 500
+  EXPECT_NEAR(smallest_margin_m, margin_min_m, 1e-5) << "the fitness file's margin is the trace's smallest";
+}
+
 TEST_F(AgentEndToEnd, Table1GaitRunsItsTrialAndWritesTheFitnessFile) {
   ASSERT_EQ(run_agent(kGaits / "paper-table1.toml"), 0) << slurp(dir_ / "agent.err");
   const toml::table f = fitness();
@@ -122,6 +168,7 @@ TEST_F(AgentEndToEnd, Table1GaitRunsItsTrialAndWritesTheFitnessFile) {
     EXPECT_EQ(plot.wait(), 0) << slurp(dir_ / "plot.err");
     EXPECT_GT(fs::file_size(dir_ / "plot-fig4.png"), 1000u);
     EXPECT_GT(fs::file_size(dir_ / "plot-fig5.png"), 1000u);
+    EXPECT_GT(fs::file_size(dir_ / "plot-zmp.png"), 1000u);
   }
   std::cout << "Table 1: fell=" << fell << " after " << sim_time_s << " s, distance "
             << *f["distance_m"].value<double>() << " m, d_ball " << *f["d_ball_m"].value<double>() << " m\n";

@@ -47,7 +47,7 @@ Replayed replay(const std::vector<std::string>& frames, AgentConfig config = {})
   trial.set_trace(&*trace);
   Replayed out;
   out.result = run_trial(trial, {"127.0.0.1", server.port(), std::nullopt}, {2.0, 5.0});
-  EXPECT_TRUE(trace->close().ok());
+  EXPECT_TRUE(trial.close_trace().ok());
   out.percepts = trial.percepts();
   out.outcome = trial.outcome();
   out.received = server.received();

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -45,6 +46,7 @@ struct FitnessSettings {
   FitnessKind kind = FitnessKind::walk;
   double heading_drift_weight_per_rad = 0.0;    // times the largest |heading drift| during the gait
   double lateral_deviation_weight_per_m = 0.0;  // times the largest distance from the start heading's line
+  double support_margin_weight_per_m = 0.0;     // times how far the ZMP left the support polygon at worst
 };
 
 struct TrialOutcome {
@@ -62,6 +64,9 @@ struct TrialOutcome {
   double heading_drift_deg = 0.0;      // final heading - start heading, unwrapped
   double heading_drift_max_deg = 0.0;  // the largest |heading - start heading| during the gait
   double lateral_deviation_m = 0.0;    // the largest distance from the start heading's line
+  // The smallest signed distance of the ZMP to the support polygon over the gait (trial.hpp,
+  // zmp_filter.hpp); negative when the ZMP left it. NaN when no gait row had both.
+  double support_margin_min_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 double paper_fitness(double d_ball_m, double theta_rad_s, bool fell, double fall_penalty);

@@ -3,10 +3,16 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 
 namespace gaitforge::agent {
+
+struct BodyPose {
+  Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // columns: the body's axes in the world
+};
 
 struct RobotPose {
   Eigen::Vector3d torso_m = Eigen::Vector3d::Zero();
@@ -14,6 +20,8 @@ struct RobotPose {
   std::optional<Eigen::Vector3d> centre_of_mass_m;  // when every body of the robot was found
   std::optional<Eigen::Vector3d> l_foot_m;
   std::optional<Eigen::Vector3d> r_foot_m;
+  // Every body in nao::bodies_of_type() order, when every body was found (else empty).
+  std::vector<BodyPose> bodies;
 };
 
 struct GroundTruth {

@@ -6,6 +6,9 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <deque>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -19,6 +22,7 @@
 #include "gaitforge/error/expected.hpp"
 #include "gaitforge/agent/trace_writer.hpp"
 #include "gaitforge/agent/walk_path.hpp"
+#include "gaitforge/agent/zmp_filter.hpp"
 #include "gaitforge/protocol/percept.hpp"
 
 namespace gaitforge::agent {
@@ -64,7 +68,10 @@ class Trial {
   // One monitor frame; an error names the frame.
   Status on_monitor_frame(std::string_view frame);
 
+  // Rows go to `trace` once their ZMP is known (kZmpHalfWindowSamples monitor frames later).
   void set_trace(TraceWriter* trace) { trace_ = trace; }
+  // Writes the rows still waiting for their ZMP (without it) and closes the trace.
+  Status close_trace();
 
   Phase phase() const { return phase_; }
   bool done() const { return phase_ == Phase::done; }
@@ -88,7 +95,11 @@ class Trial {
   void finish();
   double trial_time_s() const;
   void compose(CycleOutput& out);
-  void write_trace();
+  void record_row();
+  // Passes on the rows whose ZMP is now known or never will be, in order; `resolved` is the
+  // sample the filter just completed, if any.
+  void release_rows(const std::optional<ZmpSample>& resolved);
+  void release_row(TraceRow& row, std::optional<Eigen::Vector2d> zmp_m);
 
   AgentConfig config_;
   JointController controller_;
@@ -113,6 +124,11 @@ class Trial {
   std::optional<double> ball_seen_m_;
 
   GroundTruth truth_;
+  std::uint64_t truth_frame_ = 0;  // the monitor frame truth_ was read from (0: none)
+  ZmpFilter zmp_filter_;
+  std::deque<std::pair<std::uint64_t, TraceRow>> pending_rows_;  // by monitor frame, waiting for the ZMP
+  // The smallest support margin of the gait's rows; NaN while no row had one.
+  double support_margin_min_m_ = std::numeric_limits<double>::quiet_NaN();
   std::optional<MotionPlan> plan_;
   double placed_at_s_ = 0.0;       // sim time of the placement (trial time 0)
   double motion_started_at_s_ = 0.0;
