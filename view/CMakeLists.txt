@@ -39,7 +39,7 @@ add_library(gaitforge_view STATIC
 )
 target_include_directories(gaitforge_view PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gaitforge_view
-  PUBLIC gaitforge_protocol gaitforge_nao Boost::boost spdlog::spdlog fmt::fmt Threads::Threads)
+  PUBLIC gaitforge_error gaitforge_protocol gaitforge_nao Boost::boost spdlog::spdlog fmt::fmt Threads::Threads)
 
 add_executable(gaitforge-view app/main.cpp)
 target_compile_definitions(gaitforge-view PRIVATE GAITFORGE_VERSION="${PROJECT_VERSION}")

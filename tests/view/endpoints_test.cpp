@@ -40,8 +40,8 @@ class RunningViewer {
     options.http_port = 0;
     options.three_dir = kThreeDir;
     auto created = Viewer::create(options);
-    if (auto* message = std::get_if<std::string>(&created)) throw std::runtime_error(*message);
-    viewer_ = std::move(std::get<std::unique_ptr<Viewer>>(created));
+    if (!created.ok()) throw std::runtime_error(std::string(created.error().message()));
+    viewer_ = std::move(created).value();
     thread_ = std::thread([this] { viewer_->run(false); });
   }
   ~RunningViewer() {
@@ -184,13 +184,13 @@ TEST(ViewEndpoints, AMissingThreeJsOrLogIsAnErrorNamingTheFile) {
   ViewerOptions options;
   options.three_dir = "/nonexistent/three";
   auto created = Viewer::create(options);
-  ASSERT_TRUE(std::holds_alternative<std::string>(created));
-  EXPECT_TRUE(has(std::get<std::string>(created), "/nonexistent/three/three.min.js"));
+  ASSERT_FALSE(created.ok());
+  EXPECT_TRUE(has(std::string(created.error().message()), "/nonexistent/three/three.min.js"));
   options.three_dir = kThreeDir;
   options.log_path = "/nonexistent/game.log";
   created = Viewer::create(options);
-  ASSERT_TRUE(std::holds_alternative<std::string>(created));
-  EXPECT_TRUE(has(std::get<std::string>(created), "/nonexistent/game.log"));
+  ASSERT_FALSE(created.ok());
+  EXPECT_TRUE(has(std::string(created.error().message()), "/nonexistent/game.log"));
 }
 
 TEST(ViewEndpoints, LiveGameOfOneRobotReachesTheTabThroughTheWebSocket) {

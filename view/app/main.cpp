@@ -36,11 +36,11 @@ int main(int argc, char** argv) {
   logger->set_pattern("%Y-%m-%d %H:%M:%S.%e %l %v");
   spdlog::set_default_logger(logger);
   auto created = Viewer::create(options);
-  if (const auto* message = std::get_if<std::string>(&created)) {
-    std::cerr << "gaitforge-view: " << *message << '\n';
+  if (!created.ok()) {
+    std::cerr << "gaitforge-view: " << created.error().message() << '\n';
     return 1;
   }
-  auto& viewer = *std::get<std::unique_ptr<Viewer>>(created);
+  auto& viewer = **created;
   std::printf("listening http=%u\n", static_cast<unsigned>(viewer.http_port()));
   std::fflush(stdout);
   return viewer.run(true);

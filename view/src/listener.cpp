@@ -15,8 +15,8 @@ Listener::Listener(asio::io_context& io, const asio::ip::tcp::endpoint& endpoint
   if (!error) acceptor_.bind(endpoint, error);
   if (!error) acceptor_.listen(asio::socket_base::max_listen_connections, error);
   if (error) {
-    error_ = "http port " + std::to_string(endpoint.port()) + " on " + endpoint.address().to_string() + ": " +
-             error.message();
+    status_ = Error{"http port " + std::to_string(endpoint.port()) + " on " + endpoint.address().to_string() + ": " +
+                    error.message()};
   }
 }
 

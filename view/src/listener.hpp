@@ -13,10 +13,10 @@ namespace gaitforge::view {
 
 class Listener : public std::enable_shared_from_this<Listener> {
  public:
-  // Binds and listens; a failure is left in error().
+  // Binds and listens; a failure is left in status().
   Listener(boost::asio::io_context& io, const boost::asio::ip::tcp::endpoint& endpoint, const StaticContent& content,
            SharedState& state);
-  const std::string& error() const { return error_; }
+  const Status& status() const { return status_; }
   std::uint16_t port() const;
   void run();
   void close();
@@ -27,7 +27,7 @@ class Listener : public std::enable_shared_from_this<Listener> {
   boost::asio::ip::tcp::acceptor acceptor_;
   const StaticContent& content_;
   SharedState& state_;
-  std::string error_;
+  Status status_;
 };
 
 }  // namespace gaitforge::view

@@ -21,7 +21,7 @@ constexpr std::string_view kJavascript = "text/javascript; charset=utf-8";
 
 }  // namespace
 
-std::variant<StaticContent, std::string> StaticContent::load(const std::string& three_dir) {
+Expected<StaticContent> StaticContent::load(const std::string& three_dir) {
   StaticContent content;
   content.set("/", "text/html; charset=utf-8", std::string(web::kIndexHtml));
   content.set("/viewer.js", std::string(kJavascript), std::string(web::kViewerJs));
@@ -30,7 +30,7 @@ std::variant<StaticContent, std::string> StaticContent::load(const std::string& 
                                   std::pair{"/OrbitControls.js", "/examples/js/controls/OrbitControls.js"}}) {
     const std::string path = three_dir + file;
     auto text = read_file(path);
-    if (!text) return "three.js: cannot read " + path + " (install Debian's libjs-three or pass --three-dir)";
+    if (!text) return Error{"three.js: cannot read " + path + " (install Debian's libjs-three or pass --three-dir)"};
     content.set(url, std::string(kJavascript), std::move(*text));
   }
   return content;

@@ -7,7 +7,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <variant>
+
+#include "gaitforge/error/expected.hpp"
 
 namespace gaitforge::view {
 
@@ -19,8 +20,8 @@ struct Document {
 class StaticContent {
  public:
   // The page plus three.min.js and OrbitControls.js from `three_dir` (Debian: /usr/share/javascript/three).
-  // A missing file is a message naming it.
-  static std::variant<StaticContent, std::string> load(const std::string& three_dir);
+  // A missing file is an error naming it.
+  static Expected<StaticContent> load(const std::string& three_dir);
 
   // The document at `target` ("/", "/viewer.js", ...; the query is ignored), or nullopt.
   std::optional<Document> find(std::string_view target) const;

@@ -30,21 +30,21 @@ struct Viewer::Impl {
   std::string hello;
 };
 
-std::variant<std::unique_ptr<Viewer>, std::string> Viewer::create(const ViewerOptions& options) {
+Expected<std::unique_ptr<Viewer>> Viewer::create(const ViewerOptions& options) {
   auto content = StaticContent::load(options.three_dir);
-  if (auto* message = std::get_if<std::string>(&content)) return *message;
-  auto impl = std::make_unique<Impl>(std::move(std::get<StaticContent>(content)));
+  if (!content.ok()) return content.error();
+  auto impl = std::make_unique<Impl>(std::move(content).value());
 
   boost::system::error_code error;
   const auto address = asio::ip::make_address(options.bind_address, error);
-  if (error) return "--bind " + options.bind_address + ": not an IP address";
+  if (error) return Error{"--bind " + options.bind_address + ": not an IP address"};
 
   const bool live = options.log_path.empty();
   if (live) {
     impl->live.emplace(impl->io, impl->state, options.server_host, options.server_port, options.reconnect_s);
   } else {
     auto log = protocol::MonitorLogReader::open(options.log_path);
-    if (!log.ok()) return std::string(log.error().message());
+    if (!log.ok()) return log.error();
     impl->player.emplace(impl->io, impl->state, std::move(log).value());
     impl->state.set_command_handler([player = &*impl->player](std::string_view text) { player->command(text); });
   }
@@ -52,7 +52,7 @@ std::variant<std::unique_ptr<Viewer>, std::string> Viewer::create(const ViewerOp
 
   impl->listener = std::make_shared<Listener>(impl->io, asio::ip::tcp::endpoint(address, options.http_port),
                                               impl->content, impl->state);
-  if (!impl->listener->error().empty()) return impl->listener->error();
+  if (!impl->listener->status().ok()) return impl->listener->status().error();
   return std::unique_ptr<Viewer>(new Viewer(std::move(impl)));
 }
 

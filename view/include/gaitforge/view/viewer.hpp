@@ -7,7 +7,8 @@
 #include <cstdint>
 #include <memory>
 #include <string>
-#include <variant>
+
+#include "gaitforge/error/expected.hpp"
 
 namespace gaitforge::view {
 
@@ -36,8 +37,8 @@ struct ViewerStats {
 class Viewer {
  public:
   // Loads the page assets (three.js from three_dir), opens the log or prepares the connection,
-  // and binds the HTTP port. A failure is a message naming what and where.
-  static std::variant<std::unique_ptr<Viewer>, std::string> create(const ViewerOptions& options);
+  // and binds the HTTP port. A failure is an error naming what and where.
+  static Expected<std::unique_ptr<Viewer>> create(const ViewerOptions& options);
   ~Viewer();
   Viewer(const Viewer&) = delete;
   Viewer& operator=(const Viewer&) = delete;
