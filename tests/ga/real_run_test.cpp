@@ -13,11 +13,13 @@ namespace {
 
 using namespace test;
 
-TEST(ga_real_run, ShortEvolutionOnTheInRepoServerLeavesTheRunFolderAndPlot) {
+bool in_repo_server_built() {
   const std::string bin = GAITFORGE_BIN_DIR;
-  if (!std::filesystem::exists(bin + "/gaitforge-server") || !std::filesystem::exists(bin + "/gaitforge-agent")) {
-    GTEST_SKIP() << "gaitforge-server and gaitforge-agent are not built";
-  }
+  return std::filesystem::exists(bin + "/gaitforge-server") && std::filesystem::exists(bin + "/gaitforge-agent");
+}
+
+TEST(ga_real_run, ShortEvolutionOnTheInRepoServerLeavesTheRunFolderAndPlot) {
+  if (!in_repo_server_built()) GTEST_SKIP() << "gaitforge-server and gaitforge-agent are not built";
   TempDir dir;
   const auto run = dir.path() / "run";
   const ProgramRun evolve = run_program({evolve_program(), "--config", std::string(GAITFORGE_SOURCE_DIR) + "/configs/ga/paper.toml",
@@ -47,10 +49,7 @@ TEST(ga_real_run, ShortEvolutionOnTheInRepoServerLeavesTheRunFolderAndPlot) {
 }
 
 TEST(ga_real_run, TheBestGaitsAreValidatedFromPerturbedStartsAndCached) {
-  const std::string bin = GAITFORGE_BIN_DIR;
-  if (!std::filesystem::exists(bin + "/gaitforge-server") || !std::filesystem::exists(bin + "/gaitforge-agent")) {
-    GTEST_SKIP() << "gaitforge-server and gaitforge-agent are not built";
-  }
+  if (!in_repo_server_built()) GTEST_SKIP() << "gaitforge-server and gaitforge-agent are not built";
   TempDir dir;
   const std::string source = GAITFORGE_SOURCE_DIR;
   const auto config = dir.path() / "validated.toml";
@@ -97,6 +96,24 @@ TEST(ga_real_run, TheBestGaitsAreValidatedFromPerturbedStartsAndCached) {
   EXPECT_NE(again.output.find("8 cached"), std::string::npos) << again.output;
   EXPECT_FALSE(std::filesystem::exists(run / "best-validated.toml"));
   EXPECT_NE(read_text(run / "best.md").find("No gait passed every validation trial"), std::string::npos);
+}
+
+TEST(ga_real_run, CompareGaitsRunsEveryGaitOnOneTrial) {
+  const std::string bin = GAITFORGE_BIN_DIR;
+  if (!in_repo_server_built()) GTEST_SKIP() << "gaitforge-server and gaitforge-agent are not built";
+  TempDir dir;
+  const std::string source = GAITFORGE_SOURCE_DIR;
+  // A gait with a relative family path and one without a family, both moved to one trial.
+  const ProgramRun compare = run_program({"/usr/bin/python3", source + "/tools/compare_gaits.py", source + "/configs/gaits/stand-still.toml",
+                                          source + "/configs/gaits/walk-2h-best.toml", "--length", "1.5", "--trial-program",
+                                          bin + "/gaitforge-trial"},
+                                         dir.path(), 120);
+  ASSERT_TRUE(compare.exit.success()) << compare.output;
+  EXPECT_NE(compare.output.find("1.5 s from (-14, 0), yaw 0 deg, seed 1"), std::string::npos) << compare.output;
+  EXPECT_NE(compare.output.find("stand-still.toml | 0.000 | 0.0 | 0.0 | 0.00 | no |"), std::string::npos) << compare.output;
+  const std::size_t walk = compare.output.find("walk-2h-best.toml | ");
+  ASSERT_NE(walk, std::string::npos) << compare.output;
+  EXPECT_EQ(compare.output.find("trial failed", walk), std::string::npos) << compare.output;
 }
 
 }  // namespace

@@ -1,0 +1,75 @@
+#!/usr/bin/python3
+"""Runs gait files through gaitforge-trial on one trial set-up and prints how they compare:
+forward speed (progress along the start heading / gait time), final and largest heading drift,
+lateral deviation and falls (agent/README.md). Each gait keeps its genes, family and fitness
+table; its [trial] gets the length, start and ball given here, so every gait walks the same
+trial.
+
+  /usr/bin/python3 tools/compare_gaits.py configs/gaits/*.toml runs/demo/best.toml --length 20
+
+The defaults start at (-14, 0) facing +x with the ball 28 m ahead at (14, 0), out of the way of
+any walk of 20 s or so."""
+import argparse
+import re
+import subprocess
+import sys
+import tempfile
+import tomllib
+from pathlib import Path
+
+
+def trial_params(gait, length_s, start, ball):
+    """The gait file's text with an absolute family path and the given [trial] settings."""
+    text = gait.read_text()
+    family = re.search(r'(?m)^family\s*=\s*"([^"]*)"', text)
+    if family:
+        path = (gait.parent / family.group(1)).resolve()
+        text = text[:family.start()] + f'family = "{path}"' + text[family.end():]
+    settings = {"length_s": f"{length_s}", "start": "[{}, {}, {}]".format(*start), "ball": "[{}, {}]".format(*ball)}
+    trial = re.search(r"(?m)^\[trial\]\s*$", text)
+    if not trial:
+        sys.exit(f"compare_gaits: {gait} has no [trial] table")
+    end = re.search(r"(?m)^\[", text[trial.end():])
+    body = text[trial.end():trial.end() + end.start()] if end else text[trial.end():]
+    for key, value in settings.items():
+        body, count = re.subn(rf"(?m)^{key}\s*=.*$", f"{key} = {value}", body)
+        if count == 0:
+            body = f"\n{key} = {value}" + body
+    return text[:trial.end()] + body + (text[trial.end() + end.start():] if end else "")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("gaits", nargs="+", type=Path, help="gait or params files")
+    parser.add_argument("--trial-program", type=Path, default=Path("build/bin/gaitforge-trial"))
+    parser.add_argument("--length", type=float, default=20.0, help="seconds of gait (default 20)")
+    parser.add_argument("--start", type=float, nargs=3, default=[-14.0, 0.0, 0.0], metavar=("X", "Y", "YAW_DEG"))
+    parser.add_argument("--ball", type=float, nargs=2, default=[14.0, 0.0], metavar=("X", "Y"))
+    parser.add_argument("--seed", type=int, default=1)
+    args = parser.parse_args()
+    if not args.trial_program.exists():
+        sys.exit(f"compare_gaits: {args.trial_program} does not exist (build gaitforge-trial, or give --trial-program)")
+
+    print(f"{args.length:g} s from ({args.start[0]:g}, {args.start[1]:g}), yaw {args.start[2]:g} deg, seed {args.seed}:\n")
+    print("| gait | forward speed (m/s) | final drift (deg) | largest drift (deg) | lateral deviation (m) | fell |")
+    print("|---|---|---|---|---|---|")
+    with tempfile.TemporaryDirectory(prefix="compare-gaits-") as scratch:
+        for i, gait in enumerate(args.gaits):
+            params = Path(scratch) / f"{i}.toml"
+            fitness = Path(scratch) / f"{i}.fitness.toml"
+            params.write_text(trial_params(gait, args.length, args.start, args.ball))
+            result = subprocess.run([str(args.trial_program), "--params", str(params), "--fitness-out", str(fitness),
+                                     "--seed", str(args.seed)], capture_output=True, text=True)
+            if result.returncode != 0:
+                last = (result.stderr or result.stdout).strip().splitlines()[-1:] or ["no output"]
+                print(f"| {gait} | trial failed: {last[0]} | | | | |")
+                continue
+            with open(fitness, "rb") as f:
+                figures = tomllib.load(f)
+            fell = f"yes, at {figures['fell_at_s']:.1f} s" if figures["fell"] else "no"
+            print(f"| {gait} | {figures['forward_speed_m_s']:.3f} | {figures['heading_drift_deg']:.1f} | "
+                  f"{figures['heading_drift_max_deg']:.1f} | {figures['lateral_deviation_m']:.2f} | {fell} |")
+
+
+if __name__ == "__main__":
+    main()
