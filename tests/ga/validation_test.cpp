@@ -68,5 +68,17 @@ TEST(ga_validation, AFamilyFileReplacesTheConfigsGenes) {
   EXPECT_EQ(config->family_file, family.lexically_normal());
 }
 
+TEST(ga_validation, EveryShippedConfigReadsAndTheLongOnesValidate) {
+  const std::filesystem::path configs = std::filesystem::path(GAITFORGE_SOURCE_DIR) / "configs" / "ga";
+  int validated = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(configs)) {
+    SCOPED_TRACE(entry.path().string());
+    auto config = load_run_config(entry.path());
+    ASSERT_TRUE(config.ok()) << config.error().message();
+    if (config->validation.gaits > 0) ++validated;
+  }
+  EXPECT_GE(validated, 3) << "fast-walk, straight-20s and demo validate their best gaits";
+}
+
 }  // namespace
 }  // namespace gaitforge::ga
