@@ -50,9 +50,36 @@ std::vector<MirrorRule> read_mirrors(const Reader& reader, const toml::node& nod
   return out;
 }
 
+std::vector<FamilyGyroFeedback> read_gyro_feedback(const Reader& reader, const toml::node& node,
+                                                   const std::vector<std::string>& genes) {
+  const toml::array* terms = node.as_array();
+  if (terms == nullptr) reader.fail(&node, "gyro_feedback", "expected [[gyro_feedback]] tables");
+  std::vector<FamilyGyroFeedback> out;
+  for (const toml::node& item : *terms) {
+    const toml::table& term = reader.table_of(item, "gyro_feedback");
+    reader.only_keys(term, "gyro_feedback", {"joints", "axis", "gain_deg_per_deg_s"});
+    FamilyGyroFeedback feedback;
+    const toml::node* joints = term.get("joints");
+    if (joints == nullptr) reader.fail(&term, "gyro_feedback.joints", "missing");
+    for (const toml::node& joint : reader.array_of(*joints, "gyro_feedback.joints", 0)) {
+      feedback.joints.push_back(read_joint_node(reader, joint, "gyro_feedback.joints"));
+    }
+    const std::string axis = reader.string_in(term, "gyro_feedback", "axis");
+    if (axis != "pitch" && axis != "roll") {
+      reader.fail(term.get("axis"), "gyro_feedback.axis", "expected \"pitch\" (the gyro's x rate) or \"roll\" (its y rate)");
+    }
+    feedback.axis = axis == "pitch" ? GyroAxis::pitch : GyroAxis::roll;
+    const toml::node* gain = term.get("gain_deg_per_deg_s");
+    if (gain == nullptr) reader.fail(&term, "gyro_feedback.gain_deg_per_deg_s", "missing");
+    feedback.gain_deg_per_deg_s = read_family_value(reader, *gain, "gyro_feedback.gain_deg_per_deg_s", genes);
+    out.push_back(std::move(feedback));
+  }
+  return out;
+}
+
 GaitFamily read_family(const Reader& reader, const toml::table& root) {
   // [speed], [range] and [family].repair are the optimiser's; they are checked by ga/.
-  reader.only_keys(root, "", {"family", "genes", "motion", "mirror", "speed", "range"});
+  reader.only_keys(root, "", {"family", "genes", "motion", "mirror", "gyro_feedback", "speed", "range"});
   GaitFamily family;
   const toml::node* header = root.get("family");
   if (header == nullptr) reader.fail(&root, "family", "missing table [family] (name, kind)");
@@ -71,6 +98,9 @@ GaitFamily read_family(const Reader& reader, const toml::table& root) {
   family.period_s = periodic.period_s;
   family.joints = std::move(periodic.joints);
   if (const toml::node* mirror = root.get("mirror")) family.mirrors = read_mirrors(reader, *mirror, family.joints);
+  if (const toml::node* feedback = root.get("gyro_feedback")) {
+    family.gyro_feedback = read_gyro_feedback(reader, *feedback, family.genes);
+  }
   return family;
 }
 
@@ -150,6 +180,16 @@ Expected<FourierGait> decode(const GaitFamily& family, std::span<const double> g
     gait.joints.push_back(mirrored(*from, rule));
   }
   return gait;
+}
+
+std::vector<GyroFeedback> decode_feedback(const GaitFamily& family, std::span<const double> genes) {
+  std::vector<GyroFeedback> out;
+  for (const FamilyGyroFeedback& term : family.gyro_feedback) {
+    const double gain = value_of(term.gain_deg_per_deg_s, genes);
+    if (gain == 0.0) continue;
+    for (const nao::JointId joint : term.joints) out.push_back({joint, term.axis, gain});
+  }
+  return out;
 }
 
 }  // namespace gaitforge::agent

@@ -133,9 +133,10 @@ GaitFile read_file(const Reader& reader, const toml::table& root, const std::fil
     Expected<FourierGait> decoded = decode(family, values);
     if (!decoded.ok()) reader.fail(genes, "genes", decoded.error().message());
     file.gait = std::move(*decoded);
+    file.feedback = decode_feedback(family, values);
   } else {
     const MotionTemplate motion = read_motion_template(reader, reader.table_of(*gait, "gait"), "gait", {});
-    file.gait = *decode(GaitFamily{"gait", {}, motion.period_s, motion.joints, {}}, {});
+    file.gait = *decode(GaitFamily{"gait", {}, motion.period_s, motion.joints, {}, {}}, {});
   }
   if (const toml::node* trial = root.get("trial")) file.trial = read_trial(reader, reader.table_of(*trial, "trial"));
   if (const toml::node* control = root.get("control")) {

@@ -3,10 +3,9 @@
 #include <algorithm>
 
 namespace gaitforge::agent {
-namespace {
 
-FamilyValue read_value(const Reader& reader, const toml::node& node, const std::string& name,
-                       const std::vector<std::string>& genes) {
+FamilyValue read_family_value(const Reader& reader, const toml::node& node, const std::string& name,
+                              const std::vector<std::string>& genes) {
   if (const std::optional<std::string> gene = node.value_exact<std::string>()) {
     const auto found = std::find(genes.begin(), genes.end(), *gene);
     if (found == genes.end()) {
@@ -17,11 +16,13 @@ FamilyValue read_value(const Reader& reader, const toml::node& node, const std::
   return {reader.number(node, name), FamilyValue::kConstant};
 }
 
+namespace {
+
 FamilyValue read_value_in(const Reader& reader, const toml::table& table, std::string_view table_name, std::string_view key,
                           double fallback, const std::vector<std::string>& genes) {
   const toml::node* node = table.get(key);
   return node == nullptr ? FamilyValue{fallback, FamilyValue::kConstant}
-                         : read_value(reader, *node, Reader::qualified(table_name, key), genes);
+                         : read_family_value(reader, *node, Reader::qualified(table_name, key), genes);
 }
 
 nao::JointId joint_named(const Reader& reader, const toml::node* where, std::string_view joint, const std::string& name) {
@@ -37,6 +38,12 @@ nao::JointId read_joint_name(const Reader& reader, const toml::table& table, std
   return joint_named(reader, table.get(key), reader.string_in(table, "", key), std::string(name));
 }
 
+nao::JointId read_joint_node(const Reader& reader, const toml::node& node, const std::string& name) {
+  const std::optional<std::string> joint = node.value_exact<std::string>();
+  if (!joint) reader.fail(&node, name, "expected a joint name (string)");
+  return joint_named(reader, &node, *joint, name);
+}
+
 MotionTemplate read_motion_template(const Reader& reader, const toml::table& table, std::string_view table_name,
                                     const std::vector<std::string>& genes) {
   reader.only_keys(table, table_name, {"period_s", "joints"});
@@ -44,7 +51,7 @@ MotionTemplate read_motion_template(const Reader& reader, const toml::table& tab
   const std::string period_name = Reader::qualified(table_name, "period_s");
   const toml::node* period = table.get("period_s");
   if (period == nullptr) reader.fail(&table, period_name, "missing");
-  motion.period_s = read_value(reader, *period, period_name, genes);
+  motion.period_s = read_family_value(reader, *period, period_name, genes);
   if (motion.period_s.gene == FamilyValue::kConstant && motion.period_s.constant <= 0.0) {
     reader.fail(period, period_name, "the period must be > 0 s");
   }
@@ -66,8 +73,8 @@ MotionTemplate read_motion_template(const Reader& reader, const toml::table& tab
       const toml::array& a = reader.array_of(*amplitudes, name + ".amplitude_deg", 0);
       const toml::array& p = reader.array_of(*phases, name + ".phase_rad", a.size());
       for (std::size_t n = 0; n < a.size(); ++n) {
-        oscillator.harmonics.push_back({read_value(reader, a[n], name + ".amplitude_deg", genes),
-                                        read_value(reader, p[n], name + ".phase_rad", genes)});
+        oscillator.harmonics.push_back({read_family_value(reader, a[n], name + ".amplitude_deg", genes),
+                                        read_family_value(reader, p[n], name + ".phase_rad", genes)});
       }
     }
     motion.joints.push_back(std::move(oscillator));

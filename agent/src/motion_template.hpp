@@ -21,7 +21,13 @@ struct MotionTemplate {
 MotionTemplate read_motion_template(const Reader& reader, const toml::table& table, std::string_view table_name,
                                     const std::vector<std::string>& genes);
 
+// A value that is a number or the name of one of `genes` (with none, a number).
+FamilyValue read_family_value(const Reader& reader, const toml::node& node, const std::string& name,
+                              const std::vector<std::string>& genes);
+
 // A joint named by its effector (lle3) or perceptor (llj3) name, from table[key].
 nao::JointId read_joint_name(const Reader& reader, const toml::table& table, std::string_view name, std::string_view key);
+// The same for an array element or any node holding the name.
+nao::JointId read_joint_node(const Reader& reader, const toml::node& node, const std::string& name);
 
 }  // namespace gaitforge::agent

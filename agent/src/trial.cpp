@@ -296,6 +296,11 @@ void Trial::compose(CycleOutput& out) {
     JointAngles after{};
     plan_->targets_deg(t + kCycleS, target_deg_);
     plan_->targets_deg(t + 2 * kCycleS, after);
+    if (phase_ == Phase::gait) {
+      // The latest rates shift both targets alike: the trajectory's feed-forward stays, the P term follows.
+      add_gyro_feedback(config_.gait.feedback, gyro_deg_s_, target_deg_);
+      add_gyro_feedback(config_.gait.feedback, gyro_deg_s_, after);
+    }
     controller_.command(measured_deg_, target_deg_, after, velocity_rad_s_);
     for (int i = 0; i < nao::kJointCount; ++i) target_deg_[i] = controller_.limited_target_deg(static_cast<nao::JointId>(i), target_deg_[i]);
   } else {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "gaitforge/agent/fourier_gait.hpp"
+#include "gaitforge/agent/gyro_feedback.hpp"
 #include "gaitforge/error/expected.hpp"
 #include "gaitforge/nao/joints.hpp"
 
@@ -45,12 +46,20 @@ struct MirrorRule {
   bool negate_amplitude = false;
 };
 
+// [[gyro_feedback]]: every joint of `joints` gets gain * the gyro's `axis` rate added to its target.
+struct FamilyGyroFeedback {
+  std::vector<nao::JointId> joints;
+  GyroAxis axis = GyroAxis::pitch;
+  FamilyValue gain_deg_per_deg_s;
+};
+
 struct GaitFamily {
   std::string name;
   std::vector<std::string> genes;  // in the family file's order: the genome's order
   FamilyValue period_s;
   std::vector<FamilyJoint> joints;
   std::vector<MirrorRule> mirrors;
+  std::vector<FamilyGyroFeedback> gyro_feedback;  // none: an open-loop gait
 };
 
 // The paper's 19-gene symmetric walk (A1..A6, phi1..phi6, C1..C6, T): the family of a params
@@ -64,6 +73,10 @@ Expected<GaitFamily> load_gait_family(const std::filesystem::path& path);
 // The gait of `genes` (one value per family gene, in order). Errors: a count that does not match,
 // a period that is not > 0.
 Expected<FourierGait> decode(const GaitFamily& family, std::span<const double> genes);
+
+// The closed-loop terms of `genes` (as many as the family's genes); a gain of 0 gives no term,
+// so all gains 0 is the open-loop gait exactly.
+std::vector<GyroFeedback> decode_feedback(const GaitFamily& family, std::span<const double> genes);
 
 std::size_t gene_index(const GaitFamily& family, std::string_view name);  // genes.size() if absent
 

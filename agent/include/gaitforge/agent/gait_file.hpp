@@ -5,10 +5,12 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <vector>
 #include <string_view>
 
 #include "gaitforge/agent/fitness.hpp"
 #include "gaitforge/agent/fourier_gait.hpp"
+#include "gaitforge/agent/gyro_feedback.hpp"
 #include "gaitforge/error/expected.hpp"
 
 namespace gaitforge::agent {
@@ -34,6 +36,7 @@ struct ControlSettings {
 
 struct GaitFile {
   FourierGait gait;
+  std::vector<GyroFeedback> feedback;  // the family's closed-loop terms; none: open loop
   TrialSettings trial;
   ControlSettings control;
   FitnessSettings fitness;

@@ -1,0 +1,149 @@
+// Closed-loop gaits: the feedback family is walk-2h plus gyro terms, and all gains 0 commands
+// exactly what the open-loop family commands.
+#include "gaitforge/agent/gyro_feedback.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <toml++/toml.h>
+
+#include "gaitforge/agent/gait_family.hpp"
+#include "gaitforge/agent/gait_file.hpp"
+#include "gaitforge/agent/trial.hpp"
+
+namespace gaitforge::agent {
+namespace {
+
+const std::filesystem::path kConfigs = std::filesystem::path(GAITFORGE_SOURCE_DIR) / "configs";
+const std::filesystem::path kFamilies = kConfigs / "families";
+const char* const kGains[] = {"K_ankle_pitch", "K_hip_pitch", "K_ankle_roll", "K_hip_roll"};
+
+TEST(AgentGyroFeedback, TheFeedbackFamilyIsWalk2hWithFourGainsBeforeThePeriod) {
+  const Expected<GaitFamily> open = load_gait_family(kFamilies / "walk-2h.toml");
+  const Expected<GaitFamily> closed = load_gait_family(kFamilies / "walk-2h-feedback.toml");
+  ASSERT_TRUE(open.ok() && closed.ok()) << (closed.ok() ? "" : closed.error().message());
+  std::vector<std::string> expected = open->genes;
+  expected.insert(expected.end() - 1, std::begin(kGains), std::end(kGains));
+  EXPECT_EQ(closed->genes, expected);
+  std::vector<double> open_genes;
+  for (std::size_t i = 0; i < open->genes.size(); ++i) open_genes.push_back(0.1 * static_cast<double>(i) - 2.0);
+  open_genes.back() = 0.45;
+  std::vector<double> closed_genes = open_genes;
+  closed_genes.insert(closed_genes.end() - 1, {0.05, -0.02, 0.0, 0.08});
+  const FourierGait a = *decode(*open, open_genes);
+  const FourierGait b = *decode(*closed, closed_genes);
+  EXPECT_EQ(a.period_s, b.period_s);
+  ASSERT_EQ(a.joints.size(), b.joints.size());
+  for (std::size_t j = 0; j < a.joints.size(); ++j) {
+    EXPECT_EQ(a.joints[j].joint, b.joints[j].joint);
+    EXPECT_EQ(a.joints[j].offset_deg, b.joints[j].offset_deg);
+    ASSERT_EQ(a.joints[j].harmonics.size(), b.joints[j].harmonics.size());
+    for (std::size_t n = 0; n < a.joints[j].harmonics.size(); ++n) {
+      EXPECT_EQ(a.joints[j].harmonics[n].amplitude_deg, b.joints[j].harmonics[n].amplitude_deg);
+      EXPECT_EQ(a.joints[j].harmonics[n].phase_rad, b.joints[j].harmonics[n].phase_rad);
+    }
+  }
+  // Both legs of each nonzero gain; the ankle roll gain is 0, so no term.
+  const std::vector<GyroFeedback> terms = decode_feedback(*closed, closed_genes);
+  ASSERT_EQ(terms.size(), 6u);
+  EXPECT_EQ(terms[0].joint, nao::JointId::l_ankle_pitch);
+  EXPECT_EQ(terms[1].joint, nao::JointId::r_ankle_pitch);
+  EXPECT_EQ(terms[0].axis, GyroAxis::pitch);
+  EXPECT_EQ(terms[0].gain_deg_per_deg_s, 0.05);
+  EXPECT_EQ(terms[4].joint, nao::JointId::l_hip_roll);
+  EXPECT_EQ(terms[4].axis, GyroAxis::roll);
+  EXPECT_TRUE(decode_feedback(*open, open_genes).empty());
+}
+
+TEST(AgentGyroFeedback, ABadTermNamesFileLineAndKey) {
+  const std::string head =
+      "[family]\nname = \"x\"\nkind = \"periodic\"\n[genes]\nK = [-0.1, 0.1]\nT = [0.3, 1]\n[motion]\nperiod_s = \"T\"\n";
+  auto error = [&](const std::string& term) {
+    const Expected<GaitFamily> family = parse_gait_family(head + "[[gyro_feedback]]\n" + term, "f.toml");
+    return family.ok() ? std::string("(no error)") : std::string(family.error().message());
+  };
+  EXPECT_EQ(error("joints = [\"lle5\"]\naxis = \"yaw\"\ngain_deg_per_deg_s = \"K\"\n"),
+            "f.toml:11: gyro_feedback.axis: expected \"pitch\" (the gyro's x rate) or \"roll\" (its y rate)");
+  EXPECT_EQ(error("joints = [\"lle5\"]\naxis = \"roll\"\ngain_deg_per_deg_s = \"G\"\n"),
+            "f.toml:12: gyro_feedback.gain_deg_per_deg_s: 'G' is not a gene of [genes]");
+  EXPECT_EQ(error("joints = [\"knee\"]\naxis = \"roll\"\ngain_deg_per_deg_s = 0.1\n").find("f.toml:10: gyro_feedback.joints: unknown joint"), 0u);
+  EXPECT_EQ(error("joints = [\"lle5\"]\naxis = \"roll\"\ngain_deg_per_deg_s = 0.1\n"), "(no error)");
+}
+
+TEST(AgentGyroFeedback, RatesMoveTheTargetsByTheGain) {
+  JointAngles targets{};
+  targets[nao::index(nao::JointId::l_ankle_pitch)] = 10.0;
+  const GyroFeedback terms[] = {{nao::JointId::l_ankle_pitch, GyroAxis::pitch, 0.1},
+                                {nao::JointId::r_hip_roll, GyroAxis::roll, -0.5}};
+  add_gyro_feedback(terms, Eigen::Vector3d(30.0, 4.0, 100.0), targets);
+  EXPECT_DOUBLE_EQ(targets[nao::index(nao::JointId::l_ankle_pitch)], 13.0);
+  EXPECT_DOUBLE_EQ(targets[nao::index(nao::JointId::r_hip_roll)], -2.0);
+  EXPECT_EQ(targets[nao::index(nao::JointId::l_knee)], 0.0);
+}
+
+// walk-2h-best's genes in `family`, with `gains` (K_* = value) added when given.
+GaitFile best_gait_in(const std::string& family, const std::vector<double>& gains) {
+  const toml::table best = toml::parse_file((kConfigs / "gaits" / "walk-2h-best.toml").string());
+  std::string text = fmt::format("family = \"{}\"\n[genes]\n", family);
+  for (const auto& [name, value] : *best["genes"].as_table()) {
+    text += fmt::format("{} = {:.17g}\n", name.str(), *value.value<double>());
+  }
+  for (std::size_t i = 0; i < gains.size(); ++i) text += fmt::format("{} = {:.17g}\n", kGains[i], gains[i]);
+  Expected<GaitFile> file = parse_gait_file(text, "params.toml", kFamilies);
+  EXPECT_TRUE(file.ok()) << file.error().message();
+  return *file;
+}
+
+// The agent's frames for the same synthetic percepts: PlayOn from the start, a swaying gyro, and
+// joint angles that follow the commands.
+std::vector<std::string> commanded(const GaitFile& gait, int cycles) {
+  AgentConfig config;
+  config.gait = gait;
+  config.gait.trial.ramp_s = 0.4;
+  Trial trial(config);
+  std::vector<std::string> frames;
+  JointAngles angles_deg{};
+  for (int k = 0; k < cycles; ++k) {
+    std::string percept = fmt::format("(time (now {:.2f}))(GS (unum 1) (team left) (t 0.00) (pm PlayOn))", 0.02 * k);
+    percept += fmt::format("(GYR (n torso) (rt {:.2f} {:.2f} 0.00))", 60.0 * std::sin(0.3 * k), 25.0 * std::cos(0.2 * k));
+    for (const nao::JointSpec& spec : nao::joints_of_type(0)) {
+      percept += fmt::format("(HJ (n {}) (ax {:.2f}))", spec.perceptor, angles_deg[nao::index(spec.id)]);
+    }
+    Expected<CycleOutput> out = trial.on_percept(percept);
+    EXPECT_TRUE(out.ok()) << out.error().message();
+    frames.push_back(out->agent_frame);
+    // The joints move by the commanded speed over a cycle.
+    for (const nao::JointSpec& spec : nao::joints_of_type(0)) {
+      const std::string key = fmt::format("({} ", spec.effector);
+      const std::size_t at = out->agent_frame.find(key);
+      if (at != std::string::npos) angles_deg[nao::index(spec.id)] += std::stod(out->agent_frame.substr(at + key.size())) * 0.02 * 180.0 / std::numbers::pi;
+    }
+  }
+  EXPECT_EQ(trial.phase(), Phase::gait);
+  return frames;
+}
+
+TEST(AgentGyroFeedback, AllGainsZeroCommandsTheOpenLoopGaitBitForBit) {
+  const int cycles = 120;  // 20 of ramp, 100 of gait
+  const std::vector<std::string> open = commanded(best_gait_in("walk-2h.toml", {}), cycles);
+  const std::vector<std::string> zero = commanded(best_gait_in("walk-2h-feedback.toml", {0.0, 0.0, 0.0, 0.0}), cycles);
+  ASSERT_EQ(open.size(), zero.size());
+  for (int k = 0; k < cycles; ++k) EXPECT_EQ(open[k], zero[k]) << "cycle " << k;
+  // A gain changes the gait's commands (and only the gait's).
+  const std::vector<std::string> closed = commanded(best_gait_in("walk-2h-feedback.toml", {0.05, 0.0, 0.0, 0.0}), cycles);
+  int differing = 0;
+  for (int k = 0; k < cycles; ++k) {
+    if (k < 20) {
+      EXPECT_EQ(open[k], closed[k]) << "cycle " << k;
+    }
+    differing += open[k] != closed[k] ? 1 : 0;
+  }
+  EXPECT_GT(differing, 90);
+}
+
+}  // namespace
+}  // namespace gaitforge::agent
