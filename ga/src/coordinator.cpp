@@ -261,6 +261,11 @@ Expected<bool> Run::validate_best() const {
     return std::tie(a.second->fitness, a.second->generation, a.second->individual) <
            std::tie(b.second->fitness, b.second->generation, b.second->individual);
   });
+  // Genomes that differ only in genes without effect (an amplitude's phase at amplitude 0) score
+  // the same to the last bit: one of them stands for all.
+  evaluated.erase(std::unique(evaluated.begin(), evaluated.end(),
+                              [](const auto& a, const auto& b) { return a.second->fitness == b.second->fitness; }),
+                  evaluated.end());
   evaluated.resize(std::min(evaluated.size(), config_.validation.gaits));
   std::vector<ValidationCandidate> candidates;
   for (const auto& [genes, known] : evaluated) {
