@@ -129,16 +129,6 @@ Status parse_sexp(std::string_view frame, Document& doc, const SexpLimits& limit
     }
     return node;
   };
-  const auto finish = [&](const char* at, std::string_view reason) -> Status {
-    doc.root_count_ = root_count;
-    if (at == nullptr) {
-      doc.node_count_ = count;
-      return {};
-    }
-    doc.node_count_ = depth != 0 ? root_start : count;  // drop the incomplete top-level list
-    doc.error_ = Error{static_cast<std::size_t>(at - begin), reason};
-    return *doc.error_;
-  };
 
   const AtomBounds atoms = atom_bounds(begin, end);
   const char* p = begin;
@@ -151,86 +141,103 @@ Status parse_sexp(std::string_view frame, Document& doc, const SexpLimits& limit
     add(start, static_cast<std::size_t>(p - start), NodeKind::atom).escaped = escaped;
     if (p < end && *p == ' ') ++p;  // most atoms are followed by one space
   };
-  while (p < end) {
-    // Parentheses by value, the rest by class: no table load before the commonest tokens.
-    const char c = *p;
-    if (c == '(') {
-      if (depth >= max_depth) [[unlikely]] return finish(p, "nesting too deep");
-      if (depth == 0) root_start = count;
-      add(p, 1, NodeKind::list).first_child = list;
-      if (depth != 0) nodes[list].child_count = children;  // the parent's, resumed at the close
-      list = count - 1;
-      last_child = kNoNode;
-      children = 0;
-      ++depth;
-      ++p;
-      if (p < end && class_of(*p) == ByteClass::atom) read_atom();  // the usual head
-    } else if (c == ')') {
-      if (depth == 0) [[unlikely]] return finish(p, "unbalanced ')'");
-      Node& closed = nodes[list];
-      closed.text = std::string_view(closed.text.data(), static_cast<std::size_t>(p + 1 - closed.text.data()));
-      const std::uint32_t parent = closed.first_child;
-      closed.first_child = children != 0 ? list + 1 : kNoNode;
-      closed.child_count = children;
-      if (--depth == 0) {
-        link_root(list);
+  // Where and why the pass stopped early, as plain data: the loop builds no Status (an Error
+  // owns a string and is not trivially copyable; with a Status at each exit the loop took 1.7 %
+  // more instructions per percept and 5 % more time).
+  struct Stop {
+    const char* at = nullptr;  // nullptr: the frame was read to its end
+    std::string_view reason;
+  };
+  const Stop stop = [&]() __attribute__((always_inline)) -> Stop {
+    while (p < end) {
+      // Parentheses by value, the rest by class: no table load before the commonest tokens.
+      const char c = *p;
+      if (c == '(') {
+        if (depth >= max_depth) [[unlikely]] return Stop{p, "nesting too deep"};
+        if (depth == 0) root_start = count;
+        add(p, 1, NodeKind::list).first_child = list;
+        if (depth != 0) nodes[list].child_count = children;  // the parent's, resumed at the close
+        list = count - 1;
+        last_child = kNoNode;
+        children = 0;
+        ++depth;
+        ++p;
+        if (p < end && class_of(*p) == ByteClass::atom) read_atom();  // the usual head
+      } else if (c == ')') {
+        if (depth == 0) [[unlikely]] return Stop{p, "unbalanced ')'"};
+        Node& closed = nodes[list];
+        closed.text = std::string_view(closed.text.data(), static_cast<std::size_t>(p + 1 - closed.text.data()));
+        const std::uint32_t parent = closed.first_child;
+        closed.first_child = children != 0 ? list + 1 : kNoNode;
+        closed.child_count = children;
+        if (--depth == 0) {
+          link_root(list);
+        } else {
+          last_child = list;
+          children = nodes[parent].child_count;
+          list = parent;
+        }
+        ++p;
+      } else if (const ByteClass kind = class_of(c); kind == ByteClass::atom) {
+        read_atom();
+      } else if (kind == ByteClass::space) {
+        ++p;
       } else {
-        last_child = list;
-        children = nodes[parent].child_count;
-        list = parent;
-      }
-      ++p;
-    } else if (const ByteClass kind = class_of(c); kind == ByteClass::atom) {
-      read_atom();
-    } else if (kind == ByteClass::space) {
-      ++p;
-    } else {
-      switch (kind) {
-        case ByteClass::semicolon:
-          while (p < end && *p != '\n' && *p != '\0') ++p;
-          break;
-        case ByteClass::dquote: {
-          const char* open_quote = p++;
-          bool escaped = false;
-          const char* start = p;
-          while (p < end && *p != '"') {
-            if (*p == '\0') return finish(p, "NUL byte");
-            if (*p == '\\' && p + 1 < end && is_escapable(p[1])) {
-              escaped = true;
+        switch (kind) {
+          case ByteClass::semicolon:
+            while (p < end && *p != '\n' && *p != '\0') ++p;
+            break;
+          case ByteClass::dquote: {
+            const char* open_quote = p++;
+            bool escaped = false;
+            const char* start = p;
+            while (p < end && *p != '"') {
+              if (*p == '\0') return Stop{p, "NUL byte"};
+              if (*p == '\\' && p + 1 < end && is_escapable(p[1])) {
+                escaped = true;
+                ++p;
+              }
               ++p;
             }
+            if (p >= end) return Stop{open_quote, "unterminated quoted string"};
+            Node& atom = add(start, static_cast<std::size_t>(p - start), NodeKind::atom);
+            atom.quoted = true;
+            atom.escaped = escaped;
             ++p;
+            break;
           }
-          if (p >= end) return finish(open_quote, "unterminated quoted string");
-          Node& atom = add(start, static_cast<std::size_t>(p - start), NodeKind::atom);
-          atom.quoted = true;
-          atom.escaped = escaped;
-          ++p;
-          break;
+          case ByteClass::backslash: {  // an atom that starts with an escape
+            const char* start = p;
+            bool escaped = false;
+            p = scan_escapes(p, atoms, escaped);
+            add(start, static_cast<std::size_t>(p - start), NodeKind::atom).escaped = escaped;
+            break;
+          }
+          case ByteClass::nul:
+            return Stop{p, "NUL byte"};
+          case ByteClass::squote:
+            return Stop{p, "quote prefix not supported"};
+          case ByteClass::control:
+            return Stop{p, "control byte"};
+          case ByteClass::atom:
+          case ByteClass::space:
+          case ByteClass::open:
+          case ByteClass::close:
+            break;  // handled above
         }
-        case ByteClass::backslash: {  // an atom that starts with an escape
-          const char* start = p;
-          bool escaped = false;
-          p = scan_escapes(p, atoms, escaped);
-          add(start, static_cast<std::size_t>(p - start), NodeKind::atom).escaped = escaped;
-          break;
-        }
-        case ByteClass::nul:
-          return finish(p, "NUL byte");
-        case ByteClass::squote:
-          return finish(p, "quote prefix not supported");
-        case ByteClass::control:
-          return finish(p, "control byte");
-        case ByteClass::atom:
-        case ByteClass::space:
-        case ByteClass::open:
-        case ByteClass::close:
-          break;  // handled above
       }
     }
+    if (depth != 0) return Stop{nodes[root_start].text.data(), "unclosed '('"};
+    return Stop{};
+  }();
+  doc.root_count_ = root_count;
+  if (stop.at == nullptr) {
+    doc.node_count_ = count;
+    return {};
   }
-  if (depth != 0) return finish(nodes[root_start].text.data(), "unclosed '('");
-  return finish(nullptr, {});
+  doc.node_count_ = depth != 0 ? root_start : count;  // drop the incomplete top-level list
+  doc.error_ = Error{static_cast<std::size_t>(stop.at - begin), stop.reason};
+  return *doc.error_;
 }
 
 Document parse_sexp(std::string_view frame, const SexpLimits& limits) {
