@@ -3,6 +3,7 @@ add_library(gaitforge_agent
   src/fourier_gait.cpp
   src/gait_family.cpp
   src/gyro_feedback.cpp
+  src/phase_reset.cpp
   src/motion_template.cpp
   src/gait_file.cpp
   src/motion_plan.cpp

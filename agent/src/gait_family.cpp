@@ -77,9 +77,27 @@ std::vector<FamilyGyroFeedback> read_gyro_feedback(const Reader& reader, const t
   return out;
 }
 
+FamilyPhaseReset read_phase_reset(const Reader& reader, const toml::node& node, const std::vector<std::string>& genes) {
+  const toml::table& table = reader.table_of(node, "phase_reset");
+  reader.only_keys(table, "phase_reset", {"gain", "left_touchdown_periods", "right_shift_periods"});
+  FamilyPhaseReset reset;
+  auto value = [&](std::string_view key, FamilyValue& out, bool required) {
+    const toml::node* given = table.get(key);
+    if (given == nullptr && required) reader.fail(&table, Reader::qualified("phase_reset", key), "missing");
+    if (given != nullptr) out = read_family_value(reader, *given, Reader::qualified("phase_reset", key), genes);
+  };
+  value("gain", reset.gain, true);
+  value("left_touchdown_periods", reset.left_touchdown_periods, true);
+  value("right_shift_periods", reset.right_shift_periods, false);
+  if (reset.gain.gene == FamilyValue::kConstant && (reset.gain.constant < 0.0 || reset.gain.constant > 1.0)) {
+    reader.fail(table.get("gain"), "phase_reset.gain", "must lie in [0, 1]");
+  }
+  return reset;
+}
+
 GaitFamily read_family(const Reader& reader, const toml::table& root) {
   // [speed], [range] and [family].repair are the optimiser's; they are checked by ga/.
-  reader.only_keys(root, "", {"family", "genes", "motion", "mirror", "gyro_feedback", "speed", "range"});
+  reader.only_keys(root, "", {"family", "genes", "motion", "mirror", "gyro_feedback", "phase_reset", "speed", "range"});
   GaitFamily family;
   const toml::node* header = root.get("family");
   if (header == nullptr) reader.fail(&root, "family", "missing table [family] (name, kind)");
@@ -101,6 +119,7 @@ GaitFamily read_family(const Reader& reader, const toml::table& root) {
   if (const toml::node* feedback = root.get("gyro_feedback")) {
     family.gyro_feedback = read_gyro_feedback(reader, *feedback, family.genes);
   }
+  if (const toml::node* reset = root.get("phase_reset")) family.phase_reset = read_phase_reset(reader, *reset, family.genes);
   return family;
 }
 
@@ -190,6 +209,15 @@ std::vector<GyroFeedback> decode_feedback(const GaitFamily& family, std::span<co
     for (const nao::JointId joint : term.joints) out.push_back({joint, term.axis, gain});
   }
   return out;
+}
+
+std::optional<PhaseReset> decode_phase_reset(const GaitFamily& family, std::span<const double> genes) {
+  if (!family.phase_reset) return std::nullopt;
+  const PhaseReset reset{std::clamp(value_of(family.phase_reset->gain, genes), 0.0, 1.0),
+                         value_of(family.phase_reset->left_touchdown_periods, genes),
+                         value_of(family.phase_reset->right_shift_periods, genes)};
+  if (reset.gain == 0.0) return std::nullopt;
+  return reset;
 }
 
 }  // namespace gaitforge::agent

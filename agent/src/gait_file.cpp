@@ -134,9 +134,10 @@ GaitFile read_file(const Reader& reader, const toml::table& root, const std::fil
     if (!decoded.ok()) reader.fail(genes, "genes", decoded.error().message());
     file.gait = std::move(*decoded);
     file.feedback = decode_feedback(family, values);
+    file.phase_reset = decode_phase_reset(family, values);
   } else {
     const MotionTemplate motion = read_motion_template(reader, reader.table_of(*gait, "gait"), "gait", {});
-    file.gait = *decode(GaitFamily{"gait", {}, motion.period_s, motion.joints, {}, {}}, {});
+    file.gait = *decode(GaitFamily{"gait", {}, motion.period_s, motion.joints, {}, {}, {}}, {});
   }
   if (const toml::node* trial = root.get("trial")) file.trial = read_trial(reader, reader.table_of(*trial, "trial"));
   if (const toml::node* control = root.get("control")) {

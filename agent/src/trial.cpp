@@ -1,5 +1,6 @@
 #include "gaitforge/agent/trial.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -108,6 +109,15 @@ void Trial::read_percept() {
   for (const protocol::JointAngle& joint : percept_.joints) {
     if (std::optional<nao::JointId> id = nao::joint_by_perceptor(joint.name)) measured_deg_[nao::index(*id)] = joint.angle_deg;
   }
+  for (const bool left : {true, false}) {
+    const bool loaded = std::any_of(percept_.force_resistance.begin(), percept_.force_resistance.end(),
+                                    [&](const protocol::ForceResistance& frp) {
+                                      const Eigen::Vector3d f(frp.f_n[0], frp.f_n[1], frp.f_n[2]);
+                                      return frp.name.starts_with(left ? 'l' : 'r') && f.norm() >= kTouchdownForceN;
+                                    });
+    touched_down_[left ? 0 : 1] = loaded && !foot_loaded_[left ? 0 : 1];
+    foot_loaded_[left ? 0 : 1] = loaded;
+  }
   if (percept_.gyro) gyro_deg_s_ = {percept_.gyro->rate_deg_s[0], percept_.gyro->rate_deg_s[1], percept_.gyro->rate_deg_s[2]};
   if (percept_.acc) {
     const Eigen::Vector3d acc(percept_.acc->acc_m_s2[0], percept_.acc->acc_m_s2[1], percept_.acc->acc_m_s2[2]);
@@ -204,6 +214,13 @@ Status Trial::advance(CycleOutput& out) {
       return success();
     case Phase::gait: {
       gait_time_s_ = now_s_ - motion_started_at_s_ - plan_->ramp_s();
+      if (config_.gait.phase_reset) {
+        for (const nao::Side side : {nao::Side::left, nao::Side::right}) {
+          if (!touched_down_[side == nao::Side::left ? 0 : 1]) continue;
+          gait_clock_shift_s_ += phase_reset_shift_s(*config_.gait.phase_reset, side, gait_time_s_ + gait_clock_shift_s_,
+                                                     config_.gait.gait.period_s);
+        }
+      }
       oscillation_.add_deg_s(gyro_deg_s_);
       if (path_ && truth_.robot) path_->add(truth_.robot->torso_m, heading_deg(truth_.robot->torso_rotation));
       const std::optional<double> length =
@@ -292,7 +309,7 @@ TrialOutcome Trial::outcome() const {
 void Trial::compose(CycleOutput& out) {
   has_target_ = plan_.has_value() && (phase_ == Phase::ramp || phase_ == Phase::gait);
   if (has_target_) {
-    const double t = now_s_ - motion_started_at_s_;
+    const double t = now_s_ - motion_started_at_s_ + gait_clock_shift_s_;
     JointAngles after{};
     plan_->targets_deg(t + kCycleS, target_deg_);
     plan_->targets_deg(t + 2 * kCycleS, after);

@@ -1,5 +1,5 @@
-// Closed-loop gaits: the feedback family is walk-2h plus gyro terms, and all gains 0 commands
-// exactly what the open-loop family commands.
+// Closed-loop gaits: the feedback family is walk-2h plus gyro terms and phase resetting, and all
+// gains 0 commands exactly what the open-loop family commands.
 #include "gaitforge/agent/gyro_feedback.hpp"
 
 #include <cmath>
@@ -8,11 +8,13 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <gtest/gtest.h>
 #include <toml++/toml.h>
 
 #include "gaitforge/agent/gait_family.hpp"
 #include "gaitforge/agent/gait_file.hpp"
+#include "gaitforge/agent/phase_reset.hpp"
 #include "gaitforge/agent/trial.hpp"
 
 namespace gaitforge::agent {
@@ -20,9 +22,9 @@ namespace {
 
 const std::filesystem::path kConfigs = std::filesystem::path(GAITFORGE_SOURCE_DIR) / "configs";
 const std::filesystem::path kFamilies = kConfigs / "families";
-const char* const kGains[] = {"K_ankle_pitch", "K_hip_pitch", "K_ankle_roll", "K_hip_roll"};
+const char* const kGains[] = {"K_ankle_pitch", "K_hip_pitch", "K_ankle_roll", "K_hip_roll", "K_phase_reset", "P_touchdown"};
 
-TEST(AgentGyroFeedback, TheFeedbackFamilyIsWalk2hWithFourGainsBeforeThePeriod) {
+TEST(AgentGyroFeedback, TheFeedbackFamilyIsWalk2hWithItsGainsBeforeThePeriod) {
   const Expected<GaitFamily> open = load_gait_family(kFamilies / "walk-2h.toml");
   const Expected<GaitFamily> closed = load_gait_family(kFamilies / "walk-2h-feedback.toml");
   ASSERT_TRUE(open.ok() && closed.ok()) << (closed.ok() ? "" : closed.error().message());
@@ -33,7 +35,7 @@ TEST(AgentGyroFeedback, TheFeedbackFamilyIsWalk2hWithFourGainsBeforeThePeriod) {
   for (std::size_t i = 0; i < open->genes.size(); ++i) open_genes.push_back(0.1 * static_cast<double>(i) - 2.0);
   open_genes.back() = 0.45;
   std::vector<double> closed_genes = open_genes;
-  closed_genes.insert(closed_genes.end() - 1, {0.05, -0.02, 0.0, 0.08});
+  closed_genes.insert(closed_genes.end() - 1, {0.05, -0.02, 0.0, 0.08, 0.5, 0.25});
   const FourierGait a = *decode(*open, open_genes);
   const FourierGait b = *decode(*closed, closed_genes);
   EXPECT_EQ(a.period_s, b.period_s);
@@ -57,6 +59,25 @@ TEST(AgentGyroFeedback, TheFeedbackFamilyIsWalk2hWithFourGainsBeforeThePeriod) {
   EXPECT_EQ(terms[4].joint, nao::JointId::l_hip_roll);
   EXPECT_EQ(terms[4].axis, GyroAxis::roll);
   EXPECT_TRUE(decode_feedback(*open, open_genes).empty());
+  const std::optional<PhaseReset> reset = decode_phase_reset(*closed, closed_genes);
+  ASSERT_TRUE(reset);
+  EXPECT_EQ(reset->gain, 0.5);
+  EXPECT_EQ(reset->left_touchdown_periods, 0.25);
+  EXPECT_EQ(reset->right_shift_periods, 0.5);
+  closed_genes[closed_genes.size() - 3] = 0.0;  // K_phase_reset 0: off
+  EXPECT_FALSE(decode_phase_reset(*closed, closed_genes));
+  EXPECT_FALSE(decode_phase_reset(*open, open_genes));
+}
+
+TEST(AgentPhaseReset, ATouchDownMovesTheClockTowardsTheTemplatesPhase) {
+  const PhaseReset reset{0.5, 0.25, 0.5};
+  // T = 0.8 s; at gait time 2.56 s the phase is 0.2: the left touch-down belongs at 0.25.
+  EXPECT_NEAR(phase_reset_shift_s(reset, nao::Side::left, 2.56, 0.8), 0.5 * 0.05 * 0.8, 1e-12);
+  // The right one at 0.75: from 0.2 that is 0.55 ahead, the short way 0.45 back.
+  EXPECT_NEAR(phase_reset_shift_s(reset, nao::Side::right, 2.56, 0.8), -0.5 * 0.45 * 0.8, 1e-12);
+  // Wrapped the short way: from phase 0.9 the touch-down phase 0.25 is 0.35 ahead (not 0.65 back).
+  EXPECT_NEAR(phase_reset_shift_s(reset, nao::Side::left, 0.72, 0.8), 0.5 * 0.35 * 0.8, 1e-12);
+  EXPECT_NEAR(phase_reset_shift_s({1.0, 0.25, 0.5}, nao::Side::left, 0.4, 0.8), -0.25 * 0.8, 1e-12);
 }
 
 TEST(AgentGyroFeedback, ABadTermNamesFileLineAndKey) {
@@ -113,6 +134,9 @@ std::vector<std::string> commanded(const GaitFile& gait, int cycles) {
     for (const nao::JointSpec& spec : nao::joints_of_type(0)) {
       percept += fmt::format("(HJ (n {}) (ax {:.2f}))", spec.perceptor, angles_deg[nao::index(spec.id)]);
     }
+    // The feet take turns, each down for 9 of every 15 cycles: touch-downs every 7-8 cycles.
+    if (k % 15 < 9) percept += "(FRP (n lf) (c 0.00 0.01 -0.01) (f 0.00 0.00 30.00))";
+    if ((k + 7) % 15 < 9) percept += "(FRP (n rf) (c 0.00 0.01 -0.01) (f 0.00 0.00 30.00))";
     Expected<CycleOutput> out = trial.on_percept(percept);
     EXPECT_TRUE(out.ok()) << out.error().message();
     frames.push_back(out->agent_frame);
@@ -130,19 +154,23 @@ std::vector<std::string> commanded(const GaitFile& gait, int cycles) {
 TEST(AgentGyroFeedback, AllGainsZeroCommandsTheOpenLoopGaitBitForBit) {
   const int cycles = 120;  // 20 of ramp, 100 of gait
   const std::vector<std::string> open = commanded(best_gait_in("walk-2h.toml", {}), cycles);
-  const std::vector<std::string> zero = commanded(best_gait_in("walk-2h-feedback.toml", {0.0, 0.0, 0.0, 0.0}), cycles);
+  const std::vector<std::string> zero =
+      commanded(best_gait_in("walk-2h-feedback.toml", {0.0, 0.0, 0.0, 0.0, 0.0, 0.3}), cycles);
   ASSERT_EQ(open.size(), zero.size());
   for (int k = 0; k < cycles; ++k) EXPECT_EQ(open[k], zero[k]) << "cycle " << k;
   // A gain changes the gait's commands (and only the gait's).
-  const std::vector<std::string> closed = commanded(best_gait_in("walk-2h-feedback.toml", {0.05, 0.0, 0.0, 0.0}), cycles);
-  int differing = 0;
-  for (int k = 0; k < cycles; ++k) {
-    if (k < 20) {
-      EXPECT_EQ(open[k], closed[k]) << "cycle " << k;
+  for (const std::vector<double>& gains : {std::vector<double>{0.05, 0.0, 0.0, 0.0, 0.0, 0.3},
+                                           std::vector<double>{0.0, 0.0, 0.0, 0.0, 0.7, 0.3}}) {
+    const std::vector<std::string> closed = commanded(best_gait_in("walk-2h-feedback.toml", gains), cycles);
+    int differing = 0;
+    for (int k = 0; k < cycles; ++k) {
+      if (k < 20) {
+        EXPECT_EQ(open[k], closed[k]) << "cycle " << k;
+      }
+      differing += open[k] != closed[k] ? 1 : 0;
     }
-    differing += open[k] != closed[k] ? 1 : 0;
+    EXPECT_GT(differing, 90) << "gains " << fmt::format("{}", fmt::join(gains, " "));
   }
-  EXPECT_GT(differing, 90);
 }
 
 }  // namespace

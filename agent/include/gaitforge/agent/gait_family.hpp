@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -13,6 +14,7 @@
 
 #include "gaitforge/agent/fourier_gait.hpp"
 #include "gaitforge/agent/gyro_feedback.hpp"
+#include "gaitforge/agent/phase_reset.hpp"
 #include "gaitforge/error/expected.hpp"
 #include "gaitforge/nao/joints.hpp"
 
@@ -53,6 +55,13 @@ struct FamilyGyroFeedback {
   FamilyValue gain_deg_per_deg_s;
 };
 
+// [phase_reset]: the values of PhaseReset, each a number or a gene.
+struct FamilyPhaseReset {
+  FamilyValue gain;
+  FamilyValue left_touchdown_periods;
+  FamilyValue right_shift_periods{0.5, FamilyValue::kConstant};
+};
+
 struct GaitFamily {
   std::string name;
   std::vector<std::string> genes;  // in the family file's order: the genome's order
@@ -60,6 +69,7 @@ struct GaitFamily {
   std::vector<FamilyJoint> joints;
   std::vector<MirrorRule> mirrors;
   std::vector<FamilyGyroFeedback> gyro_feedback;  // none: an open-loop gait
+  std::optional<FamilyPhaseReset> phase_reset;    // none: the gait's clock runs on its own
 };
 
 // The paper's 19-gene symmetric walk (A1..A6, phi1..phi6, C1..C6, T): the family of a params
@@ -77,6 +87,10 @@ Expected<FourierGait> decode(const GaitFamily& family, std::span<const double> g
 // The closed-loop terms of `genes` (as many as the family's genes); a gain of 0 gives no term,
 // so all gains 0 is the open-loop gait exactly.
 std::vector<GyroFeedback> decode_feedback(const GaitFamily& family, std::span<const double> genes);
+
+// The phase resetting of `genes`; none without [phase_reset] or with a gain of 0 (the gait's
+// clock then runs exactly as without it).
+std::optional<PhaseReset> decode_phase_reset(const GaitFamily& family, std::span<const double> genes);
 
 std::size_t gene_index(const GaitFamily& family, std::string_view name);  // genes.size() if absent
 

@@ -5,12 +5,14 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <vector>
 #include <string_view>
 
 #include "gaitforge/agent/fitness.hpp"
 #include "gaitforge/agent/fourier_gait.hpp"
 #include "gaitforge/agent/gyro_feedback.hpp"
+#include "gaitforge/agent/phase_reset.hpp"
 #include "gaitforge/error/expected.hpp"
 
 namespace gaitforge::agent {
@@ -37,6 +39,7 @@ struct ControlSettings {
 struct GaitFile {
   FourierGait gait;
   std::vector<GyroFeedback> feedback;  // the family's closed-loop terms; none: open loop
+  std::optional<PhaseReset> phase_reset;  // none: the gait's clock runs on its own
   TrialSettings trial;
   ControlSettings control;
   FitnessSettings fitness;

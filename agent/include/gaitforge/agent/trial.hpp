@@ -123,6 +123,12 @@ class Trial {
   // them, else the ball's polar reading.
   std::optional<double> ball_seen_m_;
 
+  // Per side (left, right): an FRP of that side's foot or toe at kTouchdownForceN or more in this
+  // percept, and whether it just touched down (loaded now, not in the percept before).
+  std::array<bool, 2> foot_loaded_{};
+  std::array<bool, 2> touched_down_{};
+  double gait_clock_shift_s_ = 0.0;  // phase resetting's shift of the gait's clock
+
   GroundTruth truth_;
   std::uint64_t truth_frame_ = 0;  // the monitor frame truth_ was read from (0: none)
   ZmpFilter zmp_filter_;
