@@ -116,5 +116,33 @@ TEST(ga_real_run, CompareGaitsRunsEveryGaitOnOneTrial) {
   EXPECT_EQ(compare.output.find("trial failed", walk), std::string::npos) << compare.output;
 }
 
+TEST(ga_real_run, MultiStartTrialScoresTheMeanOverMovedStarts) {
+  const std::string bin = GAITFORGE_BIN_DIR;
+  if (!in_repo_server_built()) GTEST_SKIP() << "gaitforge-server and gaitforge-agent are not built";
+  TempDir dir;
+  const std::string source = GAITFORGE_SOURCE_DIR;
+  std::string gait = read_text(source + "/configs/gaits/walk-2h-best.toml");
+  gait.replace(gait.find("../families/"), 12, source + "/configs/families/");
+  gait.replace(gait.find("length_s = 10.0"), 15, "length_s = 1.0");
+  write_text(dir.path() / "params.toml", gait);
+  const auto fitness_file = dir.path() / "fitness.toml";
+  const ProgramRun trial = run_program({"/usr/bin/python3", source + "/tools/multi_start_trial.py", "--params",
+                                        (dir.path() / "params.toml").string(), "--fitness-out", fitness_file.string(),
+                                        "--trial-program", bin + "/gaitforge-trial", "--start=0,0,0", "--start=-0.1,0.1,5"},
+                                       dir.path(), 120);
+  ASSERT_TRUE(trial.exit.success()) << trial.output;
+  const toml::table fitness = toml::parse_file(fitness_file.string());
+  const toml::array& each = *fitness["trial_fitness"].as_array();
+  ASSERT_EQ(each.size(), 2u);
+  EXPECT_DOUBLE_EQ(fitness["fitness"].value<double>().value(),
+                   (each[0].value<double>().value() + each[1].value<double>().value()) / 2);
+  const toml::table moved = toml::parse_file((dir.path() / "start-1.params.toml").string());
+  EXPECT_DOUBLE_EQ(moved["trial"]["start"][0].value<double>().value(), -13.1);
+  EXPECT_DOUBLE_EQ(moved["trial"]["start"][2].value<double>().value(), 5.0);
+  for (const char* key : {"fell", "forward_speed_m_s", "heading_drift_max_deg", "lateral_deviation_m"}) {
+    EXPECT_TRUE(fitness.contains(key)) << key;
+  }
+}
+
 }  // namespace
 }  // namespace gaitforge::ga

@@ -1,0 +1,70 @@
+#!/usr/bin/python3
+"""One evaluation of the file loop as several trials of the same gait from perturbed starts, for
+`[evaluation] command`: a gait scores well only if it walks straight from every start, not just
+from the exact start of [trial] (docs/RESULTS.md: heading drift depends on the start).
+
+  command = ["/usr/bin/python3", "tools/multi_start_trial.py", "--params", "{params}",
+             "--fitness-out", "{fitness}", "--seed", "{seed}", "--trial-program", "{bindir}/gaitforge-trial",
+             "--start=0,0,0", "--start=0.07,-0.05,3", "--start=-0.06,0.08,-3"]
+
+Each --start dx,dy,dyaw_deg moves [trial] start; the fitness file written holds the mean
+fitness over the trials, and for the figures the worst trial's: the slowest forward speed, the
+largest |heading drift| and lateral deviation, fell if any fell; trial_fitness lists them all."""
+import argparse
+import re
+import subprocess
+import sys
+import tomllib
+from pathlib import Path
+
+
+def moved_params(text, dx, dy, dyaw):
+    trial = re.search(r"(?ms)^\[trial\]\s*$(.*?)(?=^\[|\Z)", text)
+    start = re.search(r"(?m)^start\s*=\s*\[([^\]]*)\]", trial.group(1)) if trial else None
+    if not start:
+        sys.exit("multi_start_trial: the params file's [trial] has no start = [x, y, yaw_deg]")
+    x, y, yaw = (float(v) for v in start.group(1).split(","))
+    begin = trial.start(1) + start.start()
+    end = trial.start(1) + start.end()
+    return text[:begin] + f"start = [{x + dx!r}, {y + dy!r}, {yaw + dyaw!r}]" + text[end:]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--params", type=Path, required=True)
+    parser.add_argument("--fitness-out", type=Path, required=True)
+    parser.add_argument("--seed", default="1")
+    parser.add_argument("--trial-program", required=True)
+    parser.add_argument("--start", action="append", required=True, metavar="DX,DY,DYAW_DEG",
+                        help="a start offset (repeatable; --start=-0.1,0,2 for a negative one)")
+    args = parser.parse_args()
+    text = args.params.read_text()
+    results = []
+    for i, start in enumerate(args.start):
+        dx, dy, dyaw = (float(v) for v in start.split(","))
+        params = args.params.with_name(f"start-{i}.params.toml")
+        fitness = args.params.with_name(f"start-{i}.fitness.toml")
+        params.write_text(moved_params(text, dx, dy, dyaw))
+        run = subprocess.run([args.trial_program, "--params", str(params), "--fitness-out", str(fitness), "--seed", args.seed])
+        if run.returncode != 0:
+            sys.exit(f"multi_start_trial: the trial from start {i} ({start}) exited {run.returncode}")
+        with open(fitness, "rb") as f:
+            results.append(tomllib.load(f))
+    mean = sum(r["fitness"] for r in results) / len(results)
+    lines = [
+        "# multi_start_trial: mean fitness over the starts; figures of the worst trial",
+        f"fitness = {mean!r}",
+        f"trial_fitness = [{', '.join(repr(r['fitness']) for r in results)}]",
+        f"fell = {'true' if any(r['fell'] for r in results) else 'false'}",
+        f"forward_speed_m_s = {min(r['forward_speed_m_s'] for r in results)!r}",
+        f"heading_drift_deg = {max((r['heading_drift_deg'] for r in results), key=abs)!r}",
+        f"heading_drift_max_deg = {max(abs(r['heading_drift_max_deg']) for r in results)!r}",
+        f"lateral_deviation_m = {max(r['lateral_deviation_m'] for r in results)!r}",
+    ]
+    temporary = args.fitness_out.with_name(args.fitness_out.name + ".tmp")
+    temporary.write_text("\n".join(lines) + "\n")
+    temporary.rename(args.fitness_out)
+
+
+if __name__ == "__main__":
+    main()
