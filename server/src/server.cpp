@@ -97,6 +97,8 @@ struct Server::Impl {
 };
 
 void Server::Impl::accept_agents() {
+  // Closed at shutdown: an accept completed before the close would otherwise re-arm forever.
+  if (!agent_acceptor.is_open()) return;
   agent_acceptor.async_accept([this](const boost::system::error_code& error, tcp::socket socket) {
     if (error) {
       if (error != asio::error::operation_aborted) accept_agents();
@@ -120,6 +122,8 @@ void Server::Impl::accept_agents() {
 }
 
 void Server::Impl::accept_monitors() {
+  // Closed at shutdown: an accept completed before the close would otherwise re-arm forever.
+  if (!monitor_acceptor.is_open()) return;
   monitor_acceptor.async_accept([this](const boost::system::error_code& error, tcp::socket socket) {
     if (error) {
       if (error != asio::error::operation_aborted) accept_monitors();
