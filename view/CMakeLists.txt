@@ -27,19 +27,23 @@ add_custom_command(
 
 add_library(gaitforge_view STATIC
   src/http_session.cpp
+  src/fitness_terms.cpp
   src/listener.cpp
   src/live_source.cpp
   src/log_player.cpp
   src/page_messages.cpp
+  src/run_listing.cpp
   src/shared_state.cpp
   src/static_content.cpp
+  src/trial_trace.cpp
   src/viewer.cpp
   src/websocket_session.cpp
   ${web_header}
 )
 target_include_directories(gaitforge_view PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gaitforge_view
-  PUBLIC gaitforge_error gaitforge_protocol gaitforge_nao Boost::boost spdlog::spdlog fmt::fmt Threads::Threads)
+  PUBLIC gaitforge_protocol gaitforge_nao gaitforge_error Boost::boost spdlog::spdlog fmt::fmt Threads::Threads
+  PRIVATE tomlplusplus::tomlplusplus)
 
 add_executable(gaitforge-view app/main.cpp)
 target_compile_definitions(gaitforge-view PRIVATE GAITFORGE_VERSION="${PROJECT_VERSION}")

@@ -2,21 +2,25 @@
 """gaitforge-view in a real browser: Debian's headless chromium (SwiftShader WebGL) opens the page
 against a live gaitforge-server with one robot and against a monitor log, and the test checks
 both the screenshot (the field is drawn; the robot's pixels are where the page says the robot
-is) and the state the page reports (window.gaitforgeState).
+is) and the state the page reports (window.gaitforgeState); and against a trial run by
+gaitforge-trial (its monitor log, its trace with ZMP and CoP columns added here, its fitness):
+the overlays are drawn where the page says and aligned with the replay on gt_time_s.
 
 chromium is driven over its DevTools pipe (--remote-debugging-pipe: JSON messages ending in a
 NUL byte on file descriptors 3 and 4), so the screenshot and the state are taken from the same
 page load, and every wait is for a condition, not a fixed time. Exits 77 (a ctest skip) only
 when chromium is not installed.
 
-usage: browser_test.py VIEW_PROGRAM SERVER_PROGRAM LOG_FILE
+usage: browser_test.py VIEW_PROGRAM SERVER_PROGRAM TRIAL_PROGRAM LOG_FILE GAIT_FILE
 """
 import base64
+import csv
 import fcntl
 import io
 import json
 import math
 import os
+import re
 import shutil
 import socket
 import struct
@@ -320,11 +324,98 @@ def log_replay(browser, view_program, log, out):
         viewer.wait()
 
 
+def write_trial(trial_program, gait, out):
+    """A 2 s trial of `gait` with its monitor log, trace and fitness; the trace gets a ZMP at the
+    CoM's ground point and a CoP under the foot that carries more weight (test data, unless the
+    agent writes them already)."""
+    with open(gait) as f:
+        text = f.read()
+    family = re.search(r'^family = "(.*)"', text, re.M)
+    if family:
+        text = text.replace(family.group(0),
+                            f'family = "{os.path.join(os.path.dirname(os.path.abspath(gait)), family.group(1))}"')
+    text = re.sub(r"^length_s = .*$", "length_s = 2.0", text, flags=re.M)
+    params = os.path.join(out, "params.toml")
+    with open(params, "w") as f:
+        f.write(text)
+    files = {name: os.path.join(out, name) for name in ("trial.monitor.log", "trace.csv", "fitness.toml")}
+    run = subprocess.run([trial_program, "--params", params, "--fitness-out", files["fitness.toml"],
+                          "--trace-out", files["trace.csv"], "--monitor-log", files["trial.monitor.log"],
+                          "--timeout", str(WAIT_S)], capture_output=True, text=True, timeout=2 * WAIT_S)
+    check(run.returncode == 0, f"gaitforge-trial failed: {run.stderr[-500:]}")
+    with open(files["trace.csv"]) as f:
+        rows = list(csv.DictReader(f))
+    if "zmp_x_m" not in rows[0]:
+        for row in rows:
+            known = row["com_x_m"] != ""
+            left = known and float(row["lfoot_z_m"]) <= float(row["rfoot_z_m"])
+            row["zmp_x_m"], row["zmp_y_m"] = (row["com_x_m"], row["com_y_m"]) if known else ("", "")
+            row["cop_x_m"], row["cop_y_m"] = ((row["lfoot_x_m"], row["lfoot_y_m"]) if left else
+                                              (row["rfoot_x_m"], row["rfoot_y_m"])) if known else ("", "")
+        with open(files["trace.csv"], "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+            writer.writeheader()
+            writer.writerows(rows)
+    return files
+
+
+def is_colour(pixel, colour):
+    return all(abs(a - b) < 40 for a, b in zip(pixel, colour))
+
+
+def colour_near(image, screen, colour, radius_px):
+    check(screen is not None, "an overlay marker has no screen position")
+    sx, sy = screen
+    return sum(1 for y in range(sy - radius_px, sy + radius_px + 1) for x in range(sx - radius_px, sx + radius_px + 1)
+               if 0 <= x < image.width and 0 <= y < image.height and is_colour(image.getpixel((x, y)), colour))
+
+
+def trial_replay(browser, view_program, trial_program, gait, out):
+    files = write_trial(trial_program, gait, out)
+    viewer, ports = start_listening([view_program, "--log", files["trial.monitor.log"], "--trace", files["trace.csv"],
+                                     "--fitness", files["fitness.toml"], "--http-port", "0"], "listening http=")
+    try:
+        page = browser.open(f"http://127.0.0.1:{ports['http']}/?follow=left+1")
+        state = page.wait_for("the trial's overlay", lambda s: s["overlay"] is not None and s["robots"])
+        check(state["overlay"]["zmp"] and state["overlay"]["cop"], f"no ZMP or CoP in the overlay: {state['overlay']}")
+        with open(files["fitness.toml"]) as f:
+            fitness = float(re.search(r"^fitness = (\S+)", f.read(), re.M).group(1))
+        check(abs(state["fitness"]["fitness"] - fitness) < 1e-4, f"the page shows fitness {state['fitness']}, the file {fitness}")
+        check("d_ball_m" in page.evaluate("document.getElementById('fitness').textContent"), "no fitness terms shown")
+        # Pause in the gait, a second after the ramp, where the robot has made steps.
+        page.evaluate("document.getElementById('play').click()")
+        page.wait_for("the replay paused", lambda s: not s["playing"])
+        lines = state["lines"]
+        target = lines - 6
+        page.evaluate(f"const seek = document.getElementById('seek'); seek.value = {target};"
+                      "seek.dispatchEvent(new Event('change'))")
+        state = page.wait_for(f"line {target} with the robot",
+                              lambda s: s["line"] == target and s["robots"] and s["overlay"]["index"] >= 0)
+        image = page.screenshot()
+        image.save(os.path.join(out, "browser-trial.png"))
+        o = state["overlay"]
+        # Aligned on gt_time_s: the trace row shown is the last at or before the scene's time.
+        check(o["time"] <= state["time"] + 1e-6 and state["time"] - o["time"] < 0.05,
+              f"trace row at {o['time']} s drawn with the scene at {state['time']} s")
+        check(o["footprintsShown"] >= 2, f"{o['footprintsShown']} foot placements drawn after {o['time']} s of trial")
+        # The CoP marker is drawn last, on top; the ZMP beside it may be partly under it.
+        cop = colour_near(image, o["copScreen"], (0, 229, 255), 2)
+        zmp = colour_near(image, o["zmpScreen"], (255, 0, 255), 10)
+        check(cop >= 9, f"{cop} CoP-coloured pixels at the CoP's reported position {o['copScreen']}")
+        check(zmp >= 5, f"{zmp} ZMP-coloured pixels near the ZMP's reported position {o['zmpScreen']}")
+        check_field(image)
+        print(f"trial: line {target} of {lines} at {state['time']} s shows trace row {o['index'] + 1} "
+              f"({o['time']} s), {o['footprintsShown']} foot placements, CoP {cop} and ZMP {zmp} pixels")
+    finally:
+        viewer.terminate()
+        viewer.wait()
+
+
 def main():
-    if len(sys.argv) != 4:
+    if len(sys.argv) != 6:
         print(__doc__, file=sys.stderr)
         return 2
-    view_program, server_program, log = sys.argv[1:]
+    view_program, server_program, trial_program, log, gait = sys.argv[1:]
     chromium = shutil.which("chromium")
     if not chromium:
         print("chromium is not installed (tools/install-deps.sh installs it): skipped")
@@ -335,6 +426,7 @@ def main():
         started = time.monotonic()
         live_game(browser, view_program, server_program, out)
         log_replay(browser, view_program, log, out)
+        trial_replay(browser, view_program, trial_program, gait, out)
         print(f"passed in {time.monotonic() - started:.1f} s")
         shutil.rmtree(out)
         return 0

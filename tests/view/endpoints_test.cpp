@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <regex>
@@ -20,6 +21,7 @@
 #include <boost/beast/websocket.hpp>
 
 #include "../server/tcp_client.hpp"
+#include "gaitforge/view/trial_overlay.hpp"
 #include "gaitforge/view/viewer.hpp"
 
 namespace gaitforge::view {
@@ -301,6 +303,51 @@ TEST(ViewEndpoints, ManyTabsAreServedAndASlowTabSkipsFrames) {
   }
   EXPECT_GT(scenes, 30);  // about 25 per second reach the reading tab meanwhile
   EXPECT_GT(viewer.stats().skipped_messages.load(), skipped_before + 20);
+}
+
+// A run folder whose generations 0 and 2 kept their best trial (the recorded log, whole and its
+// first 50 lines) and 1 did not: the newest kept one plays, a tab opens another.
+TEST(ViewEndpoints, ARunFolderOpensItsLastKeptGenerationAndATabOpensAnother) {
+  namespace fs = std::filesystem;
+  const fs::path run = fs::path(::testing::TempDir()) / "gaitforge-view-run";
+  fs::remove_all(run);
+  for (const char* gen : {"gen-000", "gen-001", "gen-002"}) fs::create_directories(run / gen);
+  fs::copy_file(fixture_log(), run / "gen-000" / kBestLogName);
+  {
+    std::ifstream in(fixture_log());
+    std::ofstream out(run / "gen-002" / kBestLogName);
+    std::string line;
+    for (int i = 0; i < 50 && std::getline(in, line); ++i) out << line << '\n';
+  }
+  std::ofstream(run / "gen-000" / kBestFitnessName) << "fitness = 14.5\n";
+  std::ofstream(run / "gen-002" / kBestFitnessName) << "fitness = 13.25\nfell = false\n";
+  std::ofstream(run / "generations.csv") << "generation,best,mean,worst,best_genome,evaluations,failures,wall_s\n"
+                                            "0,14.5,15,16,1,4,0,1\n1,14.5,15,16,1,4,0,1\n2,13.25,14,15,1,4,0,1\n";
+  ViewerOptions options;
+  options.run_dir = run.string();
+  RunningViewer viewer(options);
+  Tab tab(viewer.port());
+  const std::string overlay = tab.wait_for("overlay");
+  EXPECT_TRUE(has(overlay, "\"open\":2,\"generations\":[[0,14.5,true],[1,14.5,false],[2,13.25,true]]")) << overlay;
+  EXPECT_TRUE(has(overlay, "[\"fitness\",13.25,false],[\"fell\",0,true]")) << overlay;
+  EXPECT_TRUE(has(overlay, "\"trace\":null")) << overlay;  // gen-002 kept no trace
+  EXPECT_EQ(number_of(tab.wait_for("status"), "lines"), 50);
+
+  tab.send("open 1");  // kept no log: nothing changes
+  tab.send("open x");
+  tab.send("open 0");
+  const std::string opened = tab.wait_for("overlay", [](const std::string& m) { return has(m, "\"open\":0"); });
+  EXPECT_TRUE(has(opened, "[\"fitness\",14.5,false]]")) << opened;
+  const std::string status = tab.wait_for("status", [](const std::string& m) { return number_of(m, "lines") == 200; });
+  EXPECT_TRUE(has(status, "gen-000")) << status;
+  EXPECT_FALSE(tab.wait_for("scene", [](const std::string& m) { return number_of(m, "line") == 0; }).empty());
+
+  fs::remove(run / "gen-000" / kBestLogName);
+  fs::remove(run / "gen-002" / kBestLogName);
+  auto created = Viewer::create(options);
+  ASSERT_FALSE(created.ok());
+  EXPECT_TRUE(has(std::string(created.error().message()), "keep_best_logs")) << created.error().message();
+  fs::remove_all(run);
 }
 
 }  // namespace

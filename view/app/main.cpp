@@ -22,6 +22,12 @@ int main(int argc, char** argv) {
   app.add_option("--server-port", options.server_port, "the server's monitor port")->capture_default_str();
   app.add_option("--log,--logfile", options.log_path, "replay this monitor log instead of a live game")
       ->check(CLI::ExistingFile);
+  app.add_option("--trace", options.trace_path, "overlay this trial trace (gaitforge-agent --trace-out) on the replay")
+      ->check(CLI::ExistingFile);
+  app.add_option("--fitness", options.fitness_path, "show this trial's fitness file")->check(CLI::ExistingFile);
+  app.add_option("--run", options.run_dir, "a gaitforge-evolve run folder: list its generations, replay their best trials")
+      ->check(CLI::ExistingDirectory)
+      ->excludes("--log");
   app.add_option("--http-port", options.http_port, "port of the page, 0 = any free port")->capture_default_str();
   app.add_option("--bind", options.bind_address, "address to serve on (0.0.0.0 exposes it)")->capture_default_str();
   app.add_option("--three-dir", options.three_dir, "folder of three.min.js (Debian's libjs-three)")

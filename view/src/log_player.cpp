@@ -45,6 +45,12 @@ double LogPlayer::estimate_step_s(const std::vector<protocol::MonitorLogLine>& l
 
 LogPlayer::LogPlayer(boost::asio::io_context& io, SharedState& state, protocol::MonitorLogReader log)
     : state_(state), log_(std::move(log)), tick_(io) {
+  reset_status();
+}
+
+void LogPlayer::reset_status() {
+  const double speed = status_.speed;
+  status_ = SourceStatus{};
   status_.live = false;
   status_.connected = true;
   status_.source = log_.path();
@@ -53,6 +59,17 @@ LogPlayer::LogPlayer(boost::asio::io_context& io, SharedState& state, protocol::
   status_.first_time_s = log_.lines().front().time_s;
   status_.last_time_s = log_.lines().back().time_s;
   status_.playing = true;
+  status_.speed = speed;
+}
+
+void LogPlayer::replace(protocol::MonitorLogReader log) {
+  log_ = std::move(log);
+  scene_ = protocol::MonitorScene();
+  line_ = 0;
+  pending_s_ = 0;
+  reset_status();
+  go_to(0);
+  publish_status();
 }
 
 void LogPlayer::start() {

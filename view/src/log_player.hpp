@@ -19,6 +19,8 @@ class LogPlayer {
   void start();
   void stop();
   void command(std::string_view text);
+  // Replays `log` from its first line instead (a tab opened another generation of a run).
+  void replace(protocol::MonitorLogReader log);
 
   // The simulated time between lines: the most common positive step of the game clock (0.2 s
   // for upstream's logger, 0.04 s for every-frame logs), 0.2 s when the clock never runs.
@@ -34,6 +36,8 @@ class LogPlayer {
   protocol::MonitorLogReader log_;
   boost::asio::steady_timer tick_;
   protocol::MonitorScene scene_;
+  void reset_status();
+
   SourceStatus status_;
   std::size_t line_ = 0;    // the line scene_ shows
   double pending_s_ = 0.0;  // simulated time played but not yet a whole line

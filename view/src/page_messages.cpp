@@ -268,4 +268,105 @@ std::string scene_message(const protocol::MonitorScene& scene, std::int64_t fram
   return out;
 }
 
+namespace {
+
+// Appends the listed members of every sample as one flat array, e.g. x,y,z,x,y,z,...
+template <class Get>
+void append_samples(std::string& out, const std::vector<TraceSample>& samples, Get get, int decimals) {
+  out.push_back('[');
+  for (const TraceSample& sample : samples) {
+    for (double v : get(sample)) {
+      if (out.back() != '[') out.push_back(',');
+      append_json_number(out, v, decimals);
+    }
+  }
+  out.push_back(']');
+}
+
+void append_trace(std::string& out, const TrialTrace& trace) {
+  const auto& samples = trace.samples;
+  out.push_back('{');
+  append_key(out, "file");
+  append_json_string(out, trace.path);
+  append_key(out, "time");
+  append_samples(out, samples, [](const TraceSample& s) { return std::array{s.time_s}; }, 3);
+  append_key(out, "com");
+  append_samples(out, samples, [](const TraceSample& s) { return s.com_m; }, kPositionDecimals);
+  append_key(out, "lfoot");
+  append_samples(out, samples, [](const TraceSample& s) { return s.lfoot_m; }, kPositionDecimals);
+  append_key(out, "rfoot");
+  append_samples(out, samples, [](const TraceSample& s) { return s.rfoot_m; }, kPositionDecimals);
+  append_key(out, "cop");
+  if (trace.has_cop) append_samples(out, samples, [](const TraceSample& s) { return s.cop_m; }, kPositionDecimals);
+  else out.append("null");
+  append_key(out, "zmp");
+  if (trace.has_zmp) append_samples(out, samples, [](const TraceSample& s) { return s.zmp_m; }, kPositionDecimals);
+  else out.append("null");
+  append_key(out, "supportMargin");
+  if (trace.has_support_margin) {
+    append_samples(out, samples, [](const TraceSample& s) { return std::array{s.support_margin_m}; }, kPositionDecimals);
+  } else {
+    out.append("null");
+  }
+  append_key(out, "placements");
+  out.push_back('[');
+  for (const FootPlacement& p : foot_placements(trace)) {
+    if (out.back() != '[') out.push_back(',');
+    append_numbers(out, std::array{p.left ? 1.0 : 0.0, p.start_s, p.end_s, p.x_m, p.y_m, p.yaw_deg}, kPositionDecimals);
+  }
+  out.append("]}");
+}
+
+}  // namespace
+
+std::string overlay_message(const Overlay& overlay) {
+  std::string out = "{";
+  append_key(out, "type");
+  append_json_string(out, "overlay");
+  append_key(out, "trace");
+  if (overlay.trace) append_trace(out, *overlay.trace); else out.append("null");
+  append_key(out, "fitness");
+  if (overlay.fitness) {
+    out.push_back('{');
+    append_key(out, "file");
+    append_json_string(out, overlay.fitness_path);
+    append_key(out, "terms");
+    out.push_back('[');
+    for (const FitnessTerm& term : *overlay.fitness) {
+      if (out.back() != '[') out.push_back(',');
+      out.push_back('[');
+      append_json_string(out, term.name);
+      out.push_back(',');
+      append_json_number(out, term.value);
+      out.append(term.boolean ? ",true]" : ",false]");
+    }
+    out.append("]}");
+  } else {
+    out.append("null");
+  }
+  append_key(out, "run");
+  if (overlay.run) {
+    out.push_back('{');
+    append_key(out, "dir");
+    append_json_string(out, overlay.run->dir.string());
+    append_key(out, "open");
+    if (overlay.open_generation) out.append(std::to_string(*overlay.open_generation)); else out.append("null");
+    append_key(out, "generations");
+    out.push_back('[');
+    for (const RunGeneration& g : overlay.run->generations) {
+      if (out.back() != '[') out.push_back(',');
+      out.push_back('[');
+      out.append(std::to_string(g.generation));
+      out.push_back(',');
+      if (g.best_fitness) append_json_number(out, *g.best_fitness); else out.append("null");
+      out.append(g.kept_log ? ",true]" : ",false]");
+    }
+    out.append("]}");
+  } else {
+    out.append("null");
+  }
+  out.push_back('}');
+  return out;
+}
+
 }  // namespace gaitforge::view

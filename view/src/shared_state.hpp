@@ -20,11 +20,12 @@ class WebsocketSession;
 // one per kind, so a slow tab skips frames instead of queueing them: its memory is bounded by
 // the kinds, whatever the frame rate.
 enum class MessageKind : std::uint8_t {
-  hello,   // model and overlays, once per tab
-  status,  // source connected or not, log player state
-  scene,   // one frame of the scene
+  hello,    // the robot model, once per tab
+  overlay,  // the trial's trace and fitness, the run's generations
+  status,   // source connected or not, log player state
+  scene,    // one frame of the scene
 };
-inline constexpr std::size_t kMessageKinds = 3;
+inline constexpr std::size_t kMessageKinds = 4;
 
 using Payload = std::shared_ptr<const std::string>;
 

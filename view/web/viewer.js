@@ -15,6 +15,7 @@
     frame: -1, line: null, lines: 0, playing: false, speed: 1, time: 0, playMode: null,
     scoreLeft: 0, scoreRight: 0, teamLeft: '', teamRight: '',
     field: null, ball: null, robots: [], rendered: 0, follow: null, width: 0, height: 0,
+    overlay: null, fitness: null, run: null,
   };
   // ?follow=left+7 follows that robot from the start (a link to one robot, and the browser test).
   state.follow = new URLSearchParams(location.search).get('follow') || null;
@@ -200,6 +201,111 @@
     }
   }
 
+  // --- trial overlays: the trace's centre-of-mass path, foot placements, ZMP and CoP, drawn
+  // on the ground up to the scene's game time (the trace's gt_time_s) ---
+  const OVERLAY_Z = 0.006;  // just above the field lines
+  const OVERLAY_COLOUR = { com: 0xffd000, zmp: 0xff00ff, cop: 0x00e5ff, left: 0x4090ff, right: 0xff6050 };
+  let overlay = null;  // { time, paths: {com, zmp, cop}, markers, footprints, placements }
+  let overlayGroup = null;
+  let markerOrder = 0;  // markers drawn in the order made: CoM, ZMP, CoP on top
+  // The [x, y] of sample i of a flat array with `stride` numbers per sample; a sample the trace
+  // does not know (null) takes the last known one.
+  function groundPoints(flat, stride) {
+    const points = new Float32Array(flat.length / stride * 3);
+    let x = 0, y = 0;
+    for (let i = 0; i * stride < flat.length; ++i) {
+      if (flat[i * stride] !== null && flat[i * stride + 1] !== null) { x = flat[i * stride]; y = flat[i * stride + 1]; }
+      points.set([x, y, OVERLAY_Z], i * 3);
+    }
+    return points;
+  }
+  function overlayPath(points, colour) {
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.BufferAttribute(points, 3));
+    const whole = new THREE.Line(geometry, new THREE.LineBasicMaterial({ color: colour, transparent: true, opacity: 0.3 }));
+    const walked = new THREE.Line(geometry.clone(), new THREE.LineBasicMaterial({ color: colour }));
+    // The markers show through the robot standing on them.
+    const marker = new THREE.Mesh(new THREE.CircleBufferGeometry(0.035, 24),
+      new THREE.MeshBasicMaterial({ color: colour, depthTest: false }));
+    marker.position.z = OVERLAY_Z + 0.001;
+    marker.renderOrder = ++markerOrder;
+    overlayGroup.add(whole, walked, marker);
+    return { points: points, walked: walked, marker: marker };
+  }
+  function buildOverlay(t) {
+    if (overlayGroup) scene.remove(overlayGroup);
+    overlay = null;
+    overlayGroup = new THREE.Group();
+    scene.add(overlayGroup);
+    if (!t || t.time.length === 0) return;
+    const foot = bodyShapes.find(b => b.name === 'lfoot') || { size: [0.16, 0.08, 0.02] };
+    const footprints = t.placements.map(p => {
+      const mesh = new THREE.Mesh(new THREE.PlaneBufferGeometry(foot.size[0], foot.size[1]),
+        new THREE.MeshBasicMaterial({ color: p[0] ? OVERLAY_COLOUR.left : OVERLAY_COLOUR.right, transparent: true }));
+      mesh.position.set(p[3], p[4], OVERLAY_Z - 0.001);
+      mesh.rotation.z = p[5] * Math.PI / 180;
+      overlayGroup.add(mesh);
+      return mesh;
+    });
+    const paths = { com: overlayPath(groundPoints(t.com, 3), OVERLAY_COLOUR.com) };
+    if (t.zmp) paths.zmp = overlayPath(groundPoints(t.zmp, 2), OVERLAY_COLOUR.zmp);
+    if (t.cop) paths.cop = overlayPath(groundPoints(t.cop, 2), OVERLAY_COLOUR.cop);
+    overlay = { trace: t, paths: paths, footprints: footprints, index: -1 };
+  }
+  // The last trace row at or before game time `time` (-1 before the first).
+  function traceIndex(times, time) {
+    let low = 0, high = times.length;
+    while (low < high) {
+      const mid = (low + high) >> 1;
+      if (times[mid] <= time + 1e-6) low = mid + 1; else high = mid;
+    }
+    return low - 1;
+  }
+  function updateOverlay(time) {
+    if (!overlay) return;
+    const t = overlay.trace;
+    const index = traceIndex(t.time, time);
+    overlay.index = index;
+    overlayGroup.visible = true;
+    for (const path of Object.values(overlay.paths)) {
+      path.walked.geometry.setDrawRange(0, index + 1);
+      path.marker.visible = index >= 0;
+      if (index >= 0) path.marker.position.set(path.points[index * 3], path.points[index * 3 + 1], OVERLAY_Z + 0.001);
+    }
+    t.placements.forEach((p, i) => {
+      const mesh = overlay.footprints[i];
+      mesh.visible = index >= 0 && p[1] <= t.time[index];
+      mesh.material.opacity = index >= 0 && p[2] >= t.time[index] ? 0.9 : 0.45;  // the feet down now
+    });
+    const margin = t.supportMargin && index >= 0 ? t.supportMargin[index] : null;
+    $('trace-now').textContent = index < 0 ? 'trace: before its first row' :
+      'trace row ' + (index + 1) + ' / ' + t.time.length + ', t ' + t.time[index].toFixed(2) + ' s' +
+      (margin === null ? '' : ', support margin ' + (margin * 100).toFixed(1) + ' cm');
+  }
+  function showFitness(f) {
+    const table = $('fitness');
+    table.textContent = '';
+    if (!f) return;
+    for (const [name, value, boolean] of f.terms) {
+      const row = table.insertRow();
+      row.insertCell().textContent = name;
+      row.insertCell().textContent = boolean ? (value ? 'true' : 'false') : String(Math.round(value * 1e4) / 1e4);
+    }
+  }
+  function showRun(run) {
+    const select = $('generation');
+    select.textContent = '';
+    if (!run) return;
+    for (const [generation, best, kept] of run.generations) {
+      const option = document.createElement('option');
+      option.value = String(generation);
+      option.textContent = 'generation ' + generation + (best === null ? '' : ', best ' + best.toFixed(3)) + (kept ? '' : ' (no log)');
+      option.disabled = !kept;
+      option.selected = generation === run.open;
+      select.appendChild(option);
+    }
+  }
+
   // --- HUD and log player ---
   const $ = id => document.getElementById(id);
   function clock(t) {
@@ -224,6 +330,7 @@
   $('seek').oninput = () => { seeking = true; };
   $('seek').onchange = e => { seeking = false; send('seek ' + e.target.value); };
   $('follow').onchange = e => { state.follow = e.target.value || null; };
+  $('generation').onchange = e => send('open ' + e.target.value);
   window.addEventListener('keydown', e => {
     if (e.code === 'Space' && state.live === false) { send(state.playing ? 'pause' : 'play'); e.preventDefault(); }
   });
@@ -233,6 +340,19 @@
     bodyShapes = m.bodies;
     state.live = m.source === 'live';
     $('player').hidden = state.live;
+  }
+  function onOverlay(m) {
+    buildOverlay(m.trace);
+    showFitness(m.fitness);
+    showRun(m.run);
+    state.overlay = m.trace ? { file: m.trace.file, rows: m.trace.time.length, placements: m.trace.placements.length,
+      zmp: !!m.trace.zmp, cop: !!m.trace.cop, index: -1 } : null;
+    state.fitness = m.fitness ? Object.fromEntries(m.fitness.terms.map(([name, value]) => [name, value])) : null;
+    state.run = m.run ? { open: m.run.open, generations: m.run.generations.length } : null;
+    $('trace-now').textContent = '';
+    $('overlay-panel').hidden = !m.trace && !m.fitness && !m.run;
+    $('run').hidden = !m.run;
+    if (lastScene) updateOverlay(lastScene.time);
   }
   function onStatus(m) {
     state.live = m.live;
@@ -248,7 +368,10 @@
     }
     showStatus();
   }
+  let lastScene = null;
   function onScene(m) {
+    lastScene = m;
+    updateOverlay(m.time);
     state.frame = m.frame;
     state.line = m.line === undefined ? null : m.line;
     state.time = m.time;
@@ -288,6 +411,7 @@
     socket.onmessage = e => {
       const m = JSON.parse(e.data);
       if (m.type === 'hello') onHello(m);
+      else if (m.type === 'overlay') onOverlay(m);
       else if (m.type === 'status') onStatus(m);
       else if (m.type === 'scene') onScene(m);
     };
@@ -312,6 +436,15 @@
     state.height = window.innerHeight;
     state.robots = Array.from(robots.values()).map(r => ({ side: r.side, unum: r.unum,
       position: [r.torso.x, r.torso.y, r.torso.z], screen: screenOf(r.torso) }));
+    if (overlay && state.overlay) {
+      const at = overlay.index;
+      state.overlay.index = at;
+      state.overlay.time = at >= 0 ? overlay.trace.time[at] : null;
+      for (const [name, path] of Object.entries(overlay.paths)) {
+        state.overlay[name + 'Screen'] = at >= 0 ? screenOf(path.marker.position) : null;
+      }
+      state.overlay.footprintsShown = overlay.footprints.filter(f => f.visible).length;
+    }
     state.ball = ball.visible ? { position: [ball.position.x, ball.position.y, ball.position.z], screen: screenOf(ball.position) } : null;
     const text = JSON.stringify(state);
     document.getElementById('state').textContent = text;

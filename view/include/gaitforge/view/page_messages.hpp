@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "gaitforge/protocol/monitor.hpp"
+#include "gaitforge/view/trial_overlay.hpp"
 
 namespace gaitforge::view {
 
@@ -46,6 +47,19 @@ std::string status_message(const SourceStatus& status);
 //  "robots":[{"side":"left","unum":3,"parts":[[body index, x, y, z, qx, qy, qz, qw], ...]}], ...}
 // Positions in metres (field frame), the quaternion of each part's body pose.
 std::string scene_message(const protocol::MonitorScene& scene, std::int64_t frame, std::optional<std::size_t> log_line);
+
+// {"type":"overlay", "trace":{...}|null, "fitness":{...}|null, "run":{...}|null}: the trace as
+// flat arrays ("time", "com" x,y,z..., "lfoot", "rfoot", "cop" and "zmp" x,y... or null,
+// "supportMargin", "placements" [[left 1|0, start_s, end_s, x, y, yaw_deg], ...]), the fitness
+// terms [[name, value, boolean], ...], the run's generations [[n, best|null, kept log], ...].
+struct Overlay {
+  std::optional<TrialTrace> trace;
+  std::optional<std::vector<FitnessTerm>> fitness;
+  std::string fitness_path;
+  std::optional<RunListing> run;
+  std::optional<std::size_t> open_generation;  // the generation replayed, with a run
+};
+std::string overlay_message(const Overlay& overlay);
 
 // Appends `text` as a JSON string literal.
 void append_json_string(std::string& out, std::string_view text);

@@ -16,6 +16,10 @@ struct ViewerOptions {
   std::string server_host = "127.0.0.1";  // live: the SimSpark server's monitor port
   std::uint16_t server_port = 3200;
   std::string log_path;                   // non-empty: replay this monitor log instead
+  std::string trace_path;                 // non-empty: overlay this agent trace (--trace-out)
+  std::string fitness_path;               // non-empty: show this fitness file's terms
+  std::string run_dir;                    // non-empty: a gaitforge-evolve run; replay the best
+                                          // trial of its last generation that kept one
   std::string bind_address = "127.0.0.1";
   std::uint16_t http_port = 3300;         // 0: any free port
   std::string three_dir = "/usr/share/javascript/three";  // Debian's libjs-three
