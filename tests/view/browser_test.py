@@ -376,15 +376,17 @@ def trial_replay(browser, view_program, trial_program, gait, out):
                                      "--fitness", files["fitness.toml"], "--http-port", "0"], "listening http=")
     try:
         page = browser.open(f"http://127.0.0.1:{ports['http']}/?follow=left+1")
-        state = page.wait_for("the trial's overlay", lambda s: s["overlay"] is not None and s["robots"])
+        # The 2 s replay may have ended (the robot gone) before the page is up: only the overlay here.
+        state = page.wait_for("the trial's overlay", lambda s: s["overlay"] is not None and s["lines"] > 0)
         check(state["overlay"]["zmp"] and state["overlay"]["cop"], f"no ZMP or CoP in the overlay: {state['overlay']}")
         with open(files["fitness.toml"]) as f:
             fitness = float(re.search(r"^fitness = (\S+)", f.read(), re.M).group(1))
         check(abs(state["fitness"]["fitness"] - fitness) < 1e-4, f"the page shows fitness {state['fitness']}, the file {fitness}")
         check("d_ball_m" in page.evaluate("document.getElementById('fitness').textContent"), "no fitness terms shown")
         # Pause in the gait, a second after the ramp, where the robot has made steps.
-        page.evaluate("document.getElementById('play').click()")
-        page.wait_for("the replay paused", lambda s: not s["playing"])
+        if state["playing"]:
+            page.evaluate("document.getElementById('play').click()")
+            page.wait_for("the replay paused", lambda s: not s["playing"])
         lines = state["lines"]
         target = lines - 6
         page.evaluate(f"const seek = document.getElementById('seek'); seek.value = {target};"
