@@ -72,9 +72,15 @@ for tag in old new; do
 done
 
 # The same fitness bits: the walk above, and the paper config's first generation (32 random
-# genomes of seed 1, most of them falling) through each build's gaitforge-evolve.
+# genomes of seed 1, most of them falling) through each build's gaitforge-evolve. Every
+# `key = value` line the two files both hold must be identical (an older build may write fewer).
+same_fitness() {  # file_a file_b
+  awk -F' = ' 'NR == FNR { if (NF == 2) value[$1] = $2; next }
+    NF == 2 && ($1 in value) { shared++; if (value[$1] != $2) differ = 1 }
+    END { exit (differ || !shared) }' "$1" "$2"
+}
 for ((i = 0; i < trials; i++)); do
-  cmp -s "$work/old-$i.toml" "$work/new-$i.toml" || echo "FITNESS FILES DIFFER: walk trial $i"
+  same_fitness "$work/old-$i.toml" "$work/new-$i.toml" || echo "FITNESS FILES DIFFER: walk trial $i"
 done
 for tag in old new; do
   dir=$old_dir
@@ -86,11 +92,11 @@ compared=0
 fell=0
 for fitness in "$work"/old-run/gen-*/ind-*/fitness.toml; do
   twin=$work/new-run/${fitness#"$work/old-run/"}
-  cmp -s "$fitness" "$twin" || echo "FITNESS FILES DIFFER: ${fitness#"$work/old-run/"}"
+  same_fitness "$fitness" "$twin" || echo "FITNESS FILES DIFFER: ${fitness#"$work/old-run/"}"
   compared=$((compared + 1))
   grep -q '^fell = true' "$fitness" && fell=$((fell + 1))
 done
-echo "fitness files compared byte for byte, old against new: $((compared + trials)) ($fell of them falls)"
+echo "fitness files compared (every shared key = value line), old against new: $((compared + trials)) ($fell of them falls)"
 
 stages=(
   "gaitforge-serve|gaitforge::sim::step|server: simulation steps (sim::step)"
