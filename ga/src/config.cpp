@@ -241,7 +241,12 @@ Status read_evaluation(const ConfigReader& reader, const toml::table& evaluation
 }
 
 Status read_results(const ConfigReader& reader, const toml::table& results, RunConfig& config) {
-  if (Status s = reader.only_known(results, "results", {"row_labels"}); !s) return s;
+  if (Status s = reader.only_known(results, "results", {"row_labels", "keep_best_logs"}); !s) return s;
+  if (const toml::node* keep = results.get("keep_best_logs")) {
+    const auto value = keep->value_exact<bool>();
+    if (!value) return reader.at(keep->source(), "results.keep_best_logs", "must be true or false");
+    config.keep_best_logs = *value;
+  }
   if (const toml::node* labels = results.get("row_labels")) {
     auto list = reader.strings(*labels, "results.row_labels");
     if (!list) return list.error();

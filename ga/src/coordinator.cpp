@@ -101,6 +101,9 @@ class Run {
   Status record_generation(CoordinatorState& state, const std::vector<Genome>& genomes, const std::vector<double>& fitness,
                            double wall);
   Status write_results(const CoordinatorState& state) const;
+  // [results] keep_best_logs: the generation's best trial again, with its monitor log and trace.
+  // A failure is told, not fatal: the run goes on without that log.
+  void keep_best_trial(std::size_t generation, const std::vector<Genome>& genomes, const std::vector<double>& fitness);
   // Validates the run's best distinct gaits (validation.hpp); false if stopped on the way.
   Expected<bool> validate_best() const;
 
@@ -237,6 +240,40 @@ Status Run::record_generation(CoordinatorState& state, const std::vector<Genome>
   return success();
 }
 
+void Run::keep_best_trial(std::size_t generation, const std::vector<Genome>& genomes, const std::vector<double>& fitness) {
+  const RunFolder& folder = context_.folder;
+  if (std::filesystem::exists(folder.best_monitor_log(generation))) return;  // kept before a resume
+  const auto best = static_cast<std::size_t>(std::min_element(fitness.begin(), fitness.end()) - fitness.begin());
+  const auto known = known_.find(genomes[best]);
+  if (known == known_.end() || known->second.failed) {
+    context_.progress.message(fmt::format("gen {}: its best trial failed; no log kept", generation));
+    return;
+  }
+  // Where the genome was evaluated: this generation or, for an elite, an earlier one.
+  const std::filesystem::path params = folder.individual_dir(known->second.generation, known->second.individual) / "params.toml";
+  const std::filesystem::path dir = folder.generation_dir(generation);
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  const CommandPlaceholders values{params, folder.best_fitness(generation), folder.best_trace(generation),
+                                   std::to_string(config_.seed), dir, context_.bindir};
+  std::vector<std::string> argv = expand_command(config_.evaluation.command, values);
+  argv.insert(argv.end(), {"--monitor-log", folder.best_monitor_log(generation).string()});
+  if (!uses_placeholder(config_.evaluation.command, "trace")) {
+    argv.insert(argv.end(), {"--trace-out", folder.best_trace(generation).string()});
+  }
+  const EvaluationTask task{std::move(argv), dir, folder.best_fitness(generation), dir / "best.log.txt"};
+  std::optional<EvaluationOutcome> rerun;
+  context_.executor.run(std::span(&task, 1), [&](std::size_t, const EvaluationOutcome& outcome) { rerun = outcome; });
+  if (!rerun) return;  // stopped
+  if (!rerun->fitness) {
+    context_.progress.message(fmt::format("gen {}: re-running its best trial for the log failed: {} (see {})", generation,
+                                          rerun->failure, task.log_file.string()));
+  } else if (*rerun->fitness != fitness[best]) {
+    context_.progress.message(fmt::format("gen {}: its best trial scored {} again, {} in the run: not deterministic?",
+                                          generation, *rerun->fitness, fitness[best]));
+  }
+}
+
 Status Run::write_results(const CoordinatorState& state) const {
   if (!state.best) return success();
   const std::string gait = fmt::format("# The best individual of this run: fitness {}.\n# Replay: gaitforge-agent --params best.toml\n",
@@ -316,6 +353,8 @@ Expected<RunResult> Run::execute(CoordinatorState state) {
         reason = StopReason::interrupted;
       } else {
         context_.algorithm.tell(**fitness);
+        // Before the checkpoint: a run killed meanwhile redoes the generation (its trials cached).
+        if (config_.keep_best_logs) keep_best_trial(state.next_generation, genomes, **fitness);
         if (Status s = record_generation(state, genomes, **fitness, wall_s(at_start)); !s) return s.error();
         continue;
       }

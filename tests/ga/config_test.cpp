@@ -89,6 +89,13 @@ TEST(ga_config, ErrorsNameFileLineAndKey) {
             "bad.toml:6:11: key 'evaluation.command': unknown placeholder {param} (known: {params} {fitness} {trace} "
             "{seed} {workdir} {bindir})");
   EXPECT_EQ(error_of("[ga\n"), "bad.toml:1:4: Error while parsing table header: expected ']', saw '\\n'");
+  EXPECT_EQ(error_of(kMinimal + "[results]\nkeep_best_logs = 1\n"),
+            "bad.toml:6:18: key 'results.keep_best_logs': must be true or false");
+}
+
+TEST(ga_config, KeepBestLogsIsOffUnlessAsked) {
+  EXPECT_FALSE(parse_run_config(kMinimal, "a.toml")->keep_best_logs);
+  EXPECT_TRUE(parse_run_config(kMinimal + "[results]\nkeep_best_logs = true\n", "a.toml")->keep_best_logs);
 }
 
 TEST(ga_config, AlgorithmNamesAreTheFactorysTable) {

@@ -98,6 +98,52 @@ TEST(ga_real_run, TheBestGaitsAreValidatedFromPerturbedStartsAndCached) {
   EXPECT_NE(read_text(run / "best.md").find("No gait passed every validation trial"), std::string::npos);
 }
 
+// [results] keep_best_logs: after each of two generations its best trial is run again with a
+// monitor log and a trace, and scores what it scored in the run.
+TEST(ga_real_run, KeepBestLogsRerunsEachGenerationsBestTrialWithItsMonitorLogAndTrace) {
+  if (!in_repo_server_built()) GTEST_SKIP() << "gaitforge-server and gaitforge-agent are not built";
+  TempDir dir;
+  const std::string source = GAITFORGE_SOURCE_DIR;
+  const auto config = dir.path() / "kept.toml";
+  write_text(config, "family = \"" + source + "/configs/families/paper-19.toml\"\n" +
+                         "[ga]\nalgorithm = \"cmaes\"\npopulation = 5\n[stop]\ngenerations = 2\n"
+                         "[trial]\nlength_s = 1.0\nramp_s = 0.5\nstart = [-13.0, 0.0, 0.0]\nball = [2.0, 0.0]\n"
+                         "[results]\nkeep_best_logs = true\n");
+  const auto run = dir.path() / "run";
+  const ProgramRun evolve = run_program({evolve_program(), "--config", config.string(), "--out", run.string(), "--workers", "2",
+                                         "--initial", source + "/configs/gaits/paper-table1.toml"},
+                                        dir.path(), 120);
+  ASSERT_TRUE(evolve.exit.success()) << evolve.output;
+  const auto generations = read_lines(run / "generations.csv");
+  ASSERT_EQ(generations.size(), 3u);
+  for (std::size_t g = 0; g < 2; ++g) {
+    const auto gen = run / ("gen-00" + std::to_string(g));
+    const auto log = read_lines(gen / "best.monitor.log");
+    // A line every 0.2 s of the trial (which a fall ends early), a full frame first.
+    const toml::table fitness = toml::parse_file((gen / "best.fitness.toml").string());
+    const double sim_time_s = fitness["sim_time_s"].value<double>().value();
+    EXPECT_GE(static_cast<double>(log.size()), sim_time_s / 0.2 - 1) << gen;
+    EXPECT_TRUE(log[0].starts_with("((FieldLength 30)")) << log[0].substr(0, 40);
+    const auto trace = read_lines(gen / "best.trace.csv");
+    EXPECT_GE(static_cast<double>(trace.size()), sim_time_s / 0.02 - 1) << gen;  // a row per percept
+    EXPECT_NE(trace[0].find(",gt_time_s,"), std::string::npos);
+    const std::string& row = generations[g + 1];
+    const double best = std::stod(row.substr(row.find(',') + 1));
+    EXPECT_NEAR(fitness["fitness"].value<double>().value(), best, 1e-9 * std::max(1.0, std::abs(best))) << row;
+  }
+  EXPECT_EQ(evolve.output.find("not deterministic"), std::string::npos) << evolve.output;
+  EXPECT_EQ(evolve.output.find("no log kept"), std::string::npos) << evolve.output;
+
+  // Without the key, nothing is kept.
+  write_text(config, read_text(config).substr(0, read_text(config).find("[results]")));
+  const auto plain = dir.path() / "plain";
+  ASSERT_TRUE(run_program({evolve_program(), "--config", config.string(), "--out", plain.string(), "--workers", "2",
+                           "--generations", "1"},
+                          dir.path(), 120)
+                  .exit.success());
+  EXPECT_FALSE(std::filesystem::exists(plain / "gen-000" / "best.monitor.log"));
+}
+
 TEST(ga_real_run, CompareGaitsRunsEveryGaitOnOneTrial) {
   const std::string bin = GAITFORGE_BIN_DIR;
   if (!in_repo_server_built()) GTEST_SKIP() << "gaitforge-server and gaitforge-agent are not built";

@@ -61,6 +61,10 @@ struct RunConfig {
   toml::table fitness;                    // [fitness] as written (empty: the paper's), passed on too
   EvaluationSettings evaluation;
   std::vector<std::string> row_labels;    // [results] names of the rows of best.md
+  // [results] keep_best_logs: after each generation its best trial is run again (trials are
+  // deterministic) with `--monitor-log` (and `--trace-out` if the command has no {trace}) added
+  // to the evaluation command, into gen-NNN/best.monitor.log, best.trace.csv, best.fitness.toml.
+  bool keep_best_logs = false;
   SlurmSettings slurm;                    // [slurm]: used by --executor slurm
   ValidationSettings validation;          // [validation]
 };

@@ -24,6 +24,10 @@ struct RunFolder {
   std::filesystem::path programs() const { return root / "bin"; }  // the run's copies of its programs
   std::filesystem::path generation_dir(std::size_t generation) const;
   std::filesystem::path individual_dir(std::size_t generation, std::size_t individual) const;
+  // [results] keep_best_logs: the generation's best trial run again (gaitforge-view --run reads them).
+  std::filesystem::path best_monitor_log(std::size_t generation) const { return generation_dir(generation) / "best.monitor.log"; }
+  std::filesystem::path best_trace(std::size_t generation) const { return generation_dir(generation) / "best.trace.csv"; }
+  std::filesystem::path best_fitness(std::size_t generation) const { return generation_dir(generation) / "best.fitness.toml"; }
 };
 
 }  // namespace gaitforge::ga
