@@ -193,6 +193,44 @@ TEST(ViewEndpoints, AMissingThreeJsOrLogIsAnErrorNamingTheFile) {
   created = Viewer::create(options);
   ASSERT_FALSE(created.ok());
   EXPECT_TRUE(has(std::string(created.error().message()), "/nonexistent/game.log"));
+
+  // A log cut in its third line (a recording that was killed) is refused, naming the line.
+  const std::string cut = ::testing::TempDir() + "/gaitforge-view-cut.log";
+  {
+    std::ifstream in(fixture_log());
+    std::ofstream out(cut);
+    std::string line;
+    for (int i = 0; i < 3 && std::getline(in, line); ++i) out << (i < 2 ? line + "\n" : line.substr(0, line.size() / 2));
+  }
+  options.log_path = cut;
+  created = Viewer::create(options);
+  ASSERT_FALSE(created.ok());
+  EXPECT_TRUE(has(std::string(created.error().message()), "line 3 ")) << created.error().message();
+  std::filesystem::remove(cut);
+}
+
+// Each tab costs one message in flight and one waiting per kind; past 64 tabs a new one is
+// refused (503) instead of growing the viewer without bound, and a closed tab's place is free.
+TEST(ViewEndpoints, TabsPast64AreRefusedAndAClosedTabsPlaceIsFree) {
+  ViewerOptions options;
+  options.log_path = fixture_log();
+  RunningViewer viewer(options);
+  std::vector<std::unique_ptr<Tab>> tabs;
+  for (int i = 0; i < 64; ++i) tabs.push_back(std::make_unique<Tab>(viewer.port()));
+  EXPECT_FALSE(tabs.back()->wait_for("scene").empty());
+  EXPECT_THROW(Tab{viewer.port()}, boost::system::system_error);  // the handshake gets 503
+  tabs.pop_back();
+  std::unique_ptr<Tab> again;
+  const auto until = std::chrono::steady_clock::now() + 10s;  // the viewer sees the close soon
+  while (!again && std::chrono::steady_clock::now() < until) {
+    try {
+      again = std::make_unique<Tab>(viewer.port());
+    } catch (const boost::system::system_error&) {
+      std::this_thread::sleep_for(50ms);
+    }
+  }
+  ASSERT_TRUE(again);
+  EXPECT_FALSE(again->wait_for("scene").empty());
 }
 
 TEST(ViewEndpoints, LiveGameOfOneRobotReachesTheTabThroughTheWebSocket) {
