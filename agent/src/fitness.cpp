@@ -44,7 +44,7 @@ struct NamedKind {
   FitnessKind kind;
 };
 
-constexpr std::array kFitnessKinds{NamedKind{"walk", FitnessKind::walk}};
+constexpr std::array kFitnessKinds{NamedKind{"walk", FitnessKind::walk}, NamedKind{"turn", FitnessKind::turn}};
 
 }  // namespace
 
@@ -71,6 +71,22 @@ double walk_fitness(const TrialOutcome& outcome, const FitnessSettings& settings
   return fitness;
 }
 
+double turn_fitness(const TrialOutcome& outcome, const FitnessSettings& settings, double fall_penalty) {
+  const double toward_deg_s = settings.turn_direction == TurnDirection::left ? outcome.turn_rate_deg_s : -outcome.turn_rate_deg_s;
+  return -toward_deg_s * (std::numbers::pi / 180.0) + settings.position_drift_weight_per_m * outcome.position_drift_max_m +
+         (outcome.fell ? fall_penalty : 0.0);
+}
+
+double trial_fitness(const TrialOutcome& outcome, const FitnessSettings& settings, double fall_penalty) {
+  switch (settings.kind) {
+    case FitnessKind::walk:
+      return walk_fitness(outcome, settings, fall_penalty);
+    case FitnessKind::turn:
+      return turn_fitness(outcome, settings, fall_penalty);
+  }
+  return walk_fitness(outcome, settings, fall_penalty);
+}
+
 double paper_fitness(double d_ball_m, double theta_rad_s, bool fell, double fall_penalty) {
   return d_ball_m + theta_rad_s + (fell ? fall_penalty : 0.0);
 }
@@ -82,9 +98,11 @@ Status write_fitness_file(const std::filesystem::path& path, const TrialOutcome&
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) return Error{fmt::format("{}: cannot write the fitness file", temporary.string())};
     out << fmt::format(
-        "# gaitforge-agent trial result: fitness = d_ball_m + theta_rad_s (+ fall_penalty if fell)\n"
-        "# (+ the [fitness] weights times heading_drift_max_deg in rad, lateral_deviation_m and\n"
-        "# how far the ZMP left the support polygon, max(0, -support_margin_min_m))\n"
+        "# gaitforge-agent trial result. Kind walk: fitness = d_ball_m + theta_rad_s (+ fall_penalty if\n"
+        "# fell) (+ the [fitness] weights times heading_drift_max_deg in rad, lateral_deviation_m and\n"
+        "# how far the ZMP left the support polygon, max(0, -support_margin_min_m)). Kind turn:\n"
+        "# fitness = -turn_rate toward the commanded side in rad/s + weight x position_drift_max_m\n"
+        "# (+ fall_penalty if fell)\n"
         "fitness = {:.17g}\n"
         "d_ball_m = {:.17g}\n"
         "theta_rad_s = {:.17g}\n"
@@ -98,11 +116,13 @@ Status write_fitness_file(const std::filesystem::path& path, const TrialOutcome&
         "heading_drift_deg = {:.17g}\n"
         "heading_drift_max_deg = {:.17g}\n"
         "lateral_deviation_m = {:.17g}\n"
-        "support_margin_min_m = {:.17g}\n",
+        "support_margin_min_m = {:.17g}\n"
+        "position_drift_max_m = {:.17g}\n"
+        "turn_rate_deg_s = {:.17g}\n",
         outcome.fitness, outcome.d_ball_m, outcome.theta_rad_s, outcome.fell ? "true" : "false",
         outcome.fell_at_s, outcome.distance_m, outcome.speed_m_s, outcome.sim_time_s, outcome.forward_m,
         outcome.forward_speed_m_s, outcome.heading_drift_deg, outcome.heading_drift_max_deg, outcome.lateral_deviation_m,
-        outcome.support_margin_min_m);
+        outcome.support_margin_min_m, outcome.position_drift_max_m, outcome.turn_rate_deg_s);
     out.flush();
     if (!out) return Error{fmt::format("{}: write failed", temporary.string())};
   }

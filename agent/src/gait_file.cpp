@@ -73,7 +73,8 @@ ControlSettings read_control(const Reader& reader, const toml::table& table) {
 
 FitnessSettings read_fitness(const Reader& reader, const toml::table& table) {
   reader.only_keys(table, "fitness",
-                   {"kind", "heading_drift_weight_per_rad", "lateral_deviation_weight_per_m", "support_margin_weight_per_m"});
+                   {"kind", "heading_drift_weight_per_rad", "lateral_deviation_weight_per_m", "support_margin_weight_per_m",
+                    "turn_direction", "position_drift_weight_per_m"});
   FitnessSettings fitness;
   if (table.contains("kind")) {
     const std::string kind = reader.string_in(table, "fitness", "kind");
@@ -82,20 +83,32 @@ FitnessSettings read_fitness(const Reader& reader, const toml::table& table) {
     }
     fitness.kind = *fitness_kind_by_name(kind);
   }
+  // A weight of the other kind would be silently ignored: name it instead.
+  const bool turn = fitness.kind == FitnessKind::turn;
+  for (const char* key : {"heading_drift_weight_per_rad", "lateral_deviation_weight_per_m", "support_margin_weight_per_m"}) {
+    if (turn && table.contains(key)) reader.fail(table.get(key), fmt::format("fitness.{}", key), "applies to kind = \"walk\" only");
+  }
+  for (const char* key : {"turn_direction", "position_drift_weight_per_m"}) {
+    if (!turn && table.contains(key)) reader.fail(table.get(key), fmt::format("fitness.{}", key), "applies to kind = \"turn\" only");
+  }
+  if (turn) {
+    if (!table.contains("turn_direction")) reader.fail(&table, "fitness.turn_direction", "kind = \"turn\" needs \"left\" or \"right\"");
+    const std::string direction = reader.string_in(table, "fitness", "turn_direction");
+    if (direction != "left" && direction != "right") reader.fail(table.get("turn_direction"), "fitness.turn_direction", "must be \"left\" or \"right\"");
+    fitness.turn_direction = direction == "left" ? TurnDirection::left : TurnDirection::right;
+  }
   fitness.heading_drift_weight_per_rad =
       reader.number_in(table, "fitness", "heading_drift_weight_per_rad", fitness.heading_drift_weight_per_rad);
   fitness.lateral_deviation_weight_per_m =
       reader.number_in(table, "fitness", "lateral_deviation_weight_per_m", fitness.lateral_deviation_weight_per_m);
   fitness.support_margin_weight_per_m =
       reader.number_in(table, "fitness", "support_margin_weight_per_m", fitness.support_margin_weight_per_m);
-  if (fitness.heading_drift_weight_per_rad < 0.0) {
-    reader.fail(table.get("heading_drift_weight_per_rad"), "fitness.heading_drift_weight_per_rad", "must be >= 0");
-  }
-  if (fitness.lateral_deviation_weight_per_m < 0.0) {
-    reader.fail(table.get("lateral_deviation_weight_per_m"), "fitness.lateral_deviation_weight_per_m", "must be >= 0");
-  }
-  if (fitness.support_margin_weight_per_m < 0.0) {
-    reader.fail(table.get("support_margin_weight_per_m"), "fitness.support_margin_weight_per_m", "must be >= 0");
+  fitness.position_drift_weight_per_m =
+      reader.number_in(table, "fitness", "position_drift_weight_per_m", fitness.position_drift_weight_per_m);
+  for (const char* key : {"heading_drift_weight_per_rad", "lateral_deviation_weight_per_m", "support_margin_weight_per_m",
+                          "position_drift_weight_per_m"}) {
+    const toml::node* weight = table.get(key);
+    if (weight && !(*weight->value<double>() >= 0.0)) reader.fail(weight, fmt::format("fitness.{}", key), "must be >= 0");
   }
   return fitness;
 }

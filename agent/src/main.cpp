@@ -114,10 +114,15 @@ int main(int argc, char** argv) {
   if (!ran.ok()) return fail(ran.error().message());
 
   const TrialOutcome outcome = trial.outcome();
-  spdlog::info("trial done: fitness {:.4f} = d_ball {:.3f} m + theta {:.4f} rad/s{}; walked {:.3f} m at {:.3f} m/s{}",
-               outcome.fitness, outcome.d_ball_m, outcome.theta_rad_s, outcome.fell ? " + fall penalty" : "",
-               outcome.distance_m, outcome.speed_m_s,
-               outcome.fell ? fmt::format(", fell at {:.2f} s", outcome.fell_at_s) : std::string());
+  const std::string fell = outcome.fell ? fmt::format(", fell at {:.2f} s", outcome.fell_at_s) : std::string();
+  if (config.gait.fitness.kind == FitnessKind::turn) {
+    spdlog::info("trial done: fitness {:.4f}; turned {:.1f} deg at {:.2f} deg/s (positive: left), {:.3f} m from the start at most{}",
+                 outcome.fitness, outcome.heading_drift_deg, outcome.turn_rate_deg_s, outcome.position_drift_max_m, fell);
+  } else {
+    spdlog::info("trial done: fitness {:.4f} = d_ball {:.3f} m + theta {:.4f} rad/s{}; walked {:.3f} m at {:.3f} m/s{}",
+                 outcome.fitness, outcome.d_ball_m, outcome.theta_rad_s, outcome.fell ? " + fall penalty" : "",
+                 outcome.distance_m, outcome.speed_m_s, fell);
+  }
   if (!fitness_out.empty()) {
     Status written = write_fitness_file(fitness_out, outcome);
     if (!written.ok()) return fail(written.error().message());

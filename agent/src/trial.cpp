@@ -297,12 +297,15 @@ TrialOutcome Trial::outcome() const {
     result.heading_drift_deg = path_->heading_drift_deg();
     result.heading_drift_max_deg = path_->heading_drift_max_deg();
     result.lateral_deviation_m = path_->lateral_deviation_m();
+    result.position_drift_max_m = path_->displacement_max_m();
+    result.turn_rate_deg_s = gait_time_s_ > 0.0 ? result.heading_drift_deg / gait_time_s_ : 0.0;
   } else if (!truth_.robot) {
     result.forward_m = result.forward_speed_m_s = kNaN;
     result.heading_drift_deg = result.heading_drift_max_deg = result.lateral_deviation_m = kNaN;
+    result.position_drift_max_m = result.turn_rate_deg_s = kNaN;
   }
   result.support_margin_min_m = support_margin_min_m_;
-  result.fitness = walk_fitness(result, config_.gait.fitness, config_.gait.trial.fall_penalty);
+  result.fitness = trial_fitness(result, config_.gait.fitness, config_.gait.trial.fall_penalty);
   return result;
 }
 

@@ -18,6 +18,7 @@ void WalkPath::add(const Eigen::Vector3d& torso_m, double heading_deg) {
   drift_max_deg_ = std::max(drift_max_deg_, std::abs(drift_deg_));
   const Eigen::Vector2d moved = Eigen::Vector2d(torso_m.x(), torso_m.y()) - start_m_;
   forward_m_ = moved.dot(direction_);
+  displacement_max_m_ = std::max(displacement_max_m_, moved.norm());
   lateral_max_m_ = std::max(lateral_max_m_, std::abs(direction_.x() * moved.y() - direction_.y() * moved.x()));
 }
 

@@ -181,20 +181,26 @@ Status read_fitness(const ConfigReader& reader, const toml::table& fitness, RunC
   // The agent defines these (agent/README.md); the run checks them before its first trial.
   if (Status s = reader.only_known(fitness, "fitness",
                                    {"kind", "heading_drift_weight_per_rad", "lateral_deviation_weight_per_m",
-                                    "support_margin_weight_per_m"});
+                                    "support_margin_weight_per_m", "turn_direction", "position_drift_weight_per_m"});
       !s) {
     return s;
   }
   std::string kind;
+  std::string direction;
   double weight = 0;
   Status steps[] = {
-      reader.choice(fitness, "fitness", "kind", {"walk"}, kind),
+      reader.choice(fitness, "fitness", "kind", {"walk", "turn"}, kind),
       reader.number(fitness, "fitness", "heading_drift_weight_per_rad", weight, 0, 1e9),
       reader.number(fitness, "fitness", "lateral_deviation_weight_per_m", weight, 0, 1e9),
       reader.number(fitness, "fitness", "support_margin_weight_per_m", weight, 0, 1e9),
+      reader.choice(fitness, "fitness", "turn_direction", {"left", "right"}, direction),
+      reader.number(fitness, "fitness", "position_drift_weight_per_m", weight, 0, 1e9),
   };
   for (Status& step : steps) {
     if (!step) return step;
+  }
+  if (kind == "turn" && direction.empty()) {
+    return reader.at(fitness.source(), "fitness.turn_direction", "kind = \"turn\" needs \"left\" or \"right\"");
   }
   config.fitness = fitness;
   return success();

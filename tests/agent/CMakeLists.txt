@@ -6,6 +6,7 @@ gaitforge_add_test(agent_tests
     walk_path_test.cpp
     stability_test.cpp
     gyro_feedback_test.cpp
+    turn_family_test.cpp
     motion_plan_test.cpp
     joint_controller_test.cpp
     fitness_test.cpp

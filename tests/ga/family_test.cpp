@@ -149,10 +149,26 @@ TEST(ga_family, AConfigGivesEitherAFamilyOrGenes) {
   auto absent = parse_run_config("family = \"none.toml\"\n[trial]\nlength_s = 1.0\n", "c.toml", "/nonexistent");
   ASSERT_FALSE(absent.ok());
   EXPECT_EQ(absent.error().message(), "c.toml:1:10: key 'family': /nonexistent/none.toml: cannot read the gait family file");
-  auto weight = parse_run_config("family = \"../families/paper-19.toml\"\n[trial]\nlength_s = 1.0\n[fitness]\nkind = \"turn\"\n",
+  auto weight = parse_run_config("family = \"../families/paper-19.toml\"\n[trial]\nlength_s = 1.0\n[fitness]\nkind = \"dance\"\n",
                                  "c.toml", std::filesystem::path(GAITFORGE_SOURCE_DIR) / "configs" / "ga");
   ASSERT_FALSE(weight.ok());
-  EXPECT_EQ(weight.error().message(), "c.toml:5:8: key 'fitness.kind': must be one of: walk");
+  EXPECT_EQ(weight.error().message(), "c.toml:5:8: key 'fitness.kind': must be one of: walk, turn");
+}
+
+TEST(ga_family, ATurnFitnessNamesItsDirection) {
+  const std::filesystem::path base = std::filesystem::path(GAITFORGE_SOURCE_DIR) / "configs" / "ga";
+  const std::string head = "family = \"../families/turn-25.toml\"\n[trial]\nlength_s = 1.0\n[fitness]\nkind = \"turn\"\n";
+  auto undirected = parse_run_config(head, "c.toml", base);
+  ASSERT_FALSE(undirected.ok());
+  EXPECT_EQ(undirected.error().message(), "c.toml:4:1: key 'fitness.turn_direction': kind = \"turn\" needs \"left\" or \"right\"");
+  auto sideways = parse_run_config(head + "turn_direction = \"up\"\n", "c.toml", base);
+  ASSERT_FALSE(sideways.ok());
+  EXPECT_EQ(sideways.error().message(), "c.toml:6:18: key 'fitness.turn_direction': must be one of: left, right");
+  auto turn = load_run_config(base / "turn.toml");
+  ASSERT_TRUE(turn.ok()) << turn.error().message();
+  EXPECT_EQ(turn->family->name, "turn-25");
+  EXPECT_EQ(turn->genes.size(), 25u);
+  EXPECT_EQ(turn->fitness["turn_direction"].value<std::string>(), "left");
 }
 
 }  // namespace

@@ -36,17 +36,24 @@ bool has_fallen(const Eigen::Vector3d& torso_up_axis, double torso_height_m);
 // The tilt part alone, for when the torso height is unknown (no ground truth).
 bool is_tilted_over(const Eigen::Vector3d& torso_up_axis);
 
-// What a trial scores (the params file's [fitness] kind); the player work adds turning and getting up.
-enum class FitnessKind { walk };
+// What a trial scores (the params file's [fitness] kind): walking (the paper's, with optional
+// straightness terms) or turning on the spot toward a commanded side.
+enum class FitnessKind { walk, turn };
 std::optional<FitnessKind> fitness_kind_by_name(std::string_view name);
 std::string fitness_kind_names();  // "walk, ..." for error messages
 
-// [fitness]: the kind and the weights of the optional terms; all weights 0 is the paper's fitness.
+// Which way a turn is commanded; left is counter-clockwise seen from above (heading increasing).
+enum class TurnDirection { left, right };
+
+// [fitness]: the kind and its weights. Kind walk: all weights 0 is the paper's fitness. Kind turn:
+// the direction and the position drift's weight.
 struct FitnessSettings {
   FitnessKind kind = FitnessKind::walk;
   double heading_drift_weight_per_rad = 0.0;    // times the largest |heading drift| during the gait
   double lateral_deviation_weight_per_m = 0.0;  // times the largest distance from the start heading's line
   double support_margin_weight_per_m = 0.0;     // times how far the ZMP left the support polygon at worst
+  TurnDirection turn_direction = TurnDirection::left;
+  double position_drift_weight_per_m = 1.0;     // turn: times the largest distance from the gait's start
 };
 
 struct TrialOutcome {
@@ -64,6 +71,8 @@ struct TrialOutcome {
   double heading_drift_deg = 0.0;      // final heading - start heading, unwrapped
   double heading_drift_max_deg = 0.0;  // the largest |heading - start heading| during the gait
   double lateral_deviation_m = 0.0;    // the largest distance from the start heading's line
+  double position_drift_max_m = 0.0;   // the largest horizontal distance from the gait's start position
+  double turn_rate_deg_s = 0.0;        // heading_drift_deg / gait seconds (positive: to the left)
   // The smallest signed distance of the ZMP to the support polygon over the gait (trial.hpp,
   // zmp_filter.hpp); negative when the ZMP left it. NaN when no gait row had both.
   double support_margin_min_m = std::numeric_limits<double>::quiet_NaN();
@@ -72,6 +81,11 @@ struct TrialOutcome {
 double paper_fitness(double d_ball_m, double theta_rad_s, bool fell, double fall_penalty);
 // The paper's fitness plus the weighted optional terms of `settings`.
 double walk_fitness(const TrialOutcome& outcome, const FitnessSettings& settings, double fall_penalty);
+// Lower is better: -(turn rate toward the commanded side, rad/s) + the position drift's weight x
+// position_drift_max_m (+ fall_penalty if fell).
+double turn_fitness(const TrialOutcome& outcome, const FitnessSettings& settings, double fall_penalty);
+// The fitness of `settings.kind`.
+double trial_fitness(const TrialOutcome& outcome, const FitnessSettings& settings, double fall_penalty);
 
 // TOML, written to a temporary file beside `path` and renamed over it.
 Status write_fitness_file(const std::filesystem::path& path, const TrialOutcome& outcome);
