@@ -69,7 +69,11 @@ TEST(ServerFaults, ATwoGibibyteLengthPrefixIsRefusedAtOnce) {
 }
 
 TEST(ServerFaults, HalfAFrameThenSilenceOrDisconnect) {
-  RunningServer server(fault_settings());
+  Settings settings = fault_settings();
+  // The good agent sends nothing while this test waits out the partial-frame timeout; a sync
+  // timeout well above it keeps a loaded machine from dropping the good agent instead.
+  settings.timing.sync_timeout_s = 5.0;
+  RunningServer server(settings);
   GoodAgent good(server.agent_port());
   ASSERT_TRUE(good.steps(3));
   {
