@@ -175,14 +175,15 @@ TEST_F(AgentEndToEnd, Table1GaitRunsItsTrialAndWritesTheFitnessFile) {
 }
 
 TEST_F(AgentEndToEnd, ATurnTrialScoresItsTurnRateDriftAndFall) {
-  // The turn run's seed: the paper GA's walk with the left hip yaw-pitch swinging turns left.
-  ASSERT_EQ(run_agent(kGaits / "turn-seed.toml"), 0) << slurp(dir_ / "agent.err");
+  // The evolved left turn: 39.4 deg/s, 0.32 m from its start at most (its file's comment).
+  ASSERT_EQ(run_agent(kGaits / "turn-left-best.toml"), 0) << slurp(dir_ / "agent.err");
   const toml::table f = fitness();
   const double rate_deg_s = *f["turn_rate_deg_s"].value<double>();
   const double drift_m = *f["position_drift_max_m"].value<double>();
   EXPECT_EQ(f["fell"].value<bool>(), false);
   EXPECT_NEAR(rate_deg_s, *f["heading_drift_deg"].value<double>() / 10.0, 1e-9);  // over the 10 s of gait
-  EXPECT_GT(rate_deg_s, 10.0);  // to the left
+  EXPECT_GT(rate_deg_s, 30.0);  // to the left
+  EXPECT_LT(drift_m, 0.5);
   EXPECT_GE(drift_m, *f["distance_m"].value<double>());
   EXPECT_NEAR(*f["fitness"].value<double>(), -rate_deg_s * 3.141592653589793 / 180.0 + 1.0 * drift_m, 1e-9);
 }
