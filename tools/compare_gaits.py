@@ -66,6 +66,11 @@ def main():
                 continue
             with open(fitness, "rb") as f:
                 figures = tomllib.load(f)
+            missing = [k for k in ("forward_speed_m_s", "heading_drift_deg", "heading_drift_max_deg",
+                                   "lateral_deviation_m", "fell") if k not in figures]
+            if missing:
+                print(f"| {gait} | not a walk trial: its fitness file has no {', '.join(missing)} | | | | |")
+                continue
             fell = f"yes, at {figures['fell_at_s']:.1f} s" if figures["fell"] else "no"
             print(f"| {gait} | {figures['forward_speed_m_s']:.3f} | {figures['heading_drift_deg']:.1f} | "
                   f"{figures['heading_drift_max_deg']:.1f} | {figures['lateral_deviation_m']:.2f} | {fell} |")
