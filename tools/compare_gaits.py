@@ -38,6 +38,31 @@ def trial_params(gait, length_s, start, ball):
     return text[:trial.end()] + body + (text[trial.end() + end.start():] if end else "")
 
 
+WALK_FIGURES = ("forward_speed_m_s", "heading_drift_deg", "heading_drift_max_deg", "lateral_deviation_m", "fell")
+
+
+def walk_figures(fitness):
+    """The walk figures of a fitness file (agent/README.md), or a sentence saying why there are none."""
+    if not fitness.exists():
+        return f"no fitness file {fitness.name}"
+    with open(fitness, "rb") as f:
+        figures = tomllib.load(f)
+    missing = [k for k in WALK_FIGURES if k not in figures]
+    if missing:
+        return f"not a walk trial: its fitness file has no {', '.join(missing)}"
+    return figures
+
+
+def run_walk_trial(trial_program, params, fitness, seed):
+    """Runs params through gaitforge-trial; its walk figures, or a sentence saying why there are none."""
+    result = subprocess.run([str(trial_program), "--params", str(params), "--fitness-out", str(fitness),
+                             "--seed", str(seed)], capture_output=True, text=True)
+    if result.returncode != 0:
+        last = (result.stderr or result.stdout).strip().splitlines()[-1:] or ["no output"]
+        return f"trial failed: {last[0]}"
+    return walk_figures(fitness)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("gaits", nargs="+", type=Path, help="gait or params files")
@@ -58,18 +83,9 @@ def main():
             params = Path(scratch) / f"{i}.toml"
             fitness = Path(scratch) / f"{i}.fitness.toml"
             params.write_text(trial_params(gait, args.length, args.start, args.ball))
-            result = subprocess.run([str(args.trial_program), "--params", str(params), "--fitness-out", str(fitness),
-                                     "--seed", str(args.seed)], capture_output=True, text=True)
-            if result.returncode != 0:
-                last = (result.stderr or result.stdout).strip().splitlines()[-1:] or ["no output"]
-                print(f"| {gait} | trial failed: {last[0]} | | | | |")
-                continue
-            with open(fitness, "rb") as f:
-                figures = tomllib.load(f)
-            missing = [k for k in ("forward_speed_m_s", "heading_drift_deg", "heading_drift_max_deg",
-                                   "lateral_deviation_m", "fell") if k not in figures]
-            if missing:
-                print(f"| {gait} | not a walk trial: its fitness file has no {', '.join(missing)} | | | | |")
+            figures = run_walk_trial(args.trial_program, params, fitness, args.seed)
+            if isinstance(figures, str):
+                print(f"| {gait} | {figures} | | | | |")
                 continue
             fell = f"yes, at {figures['fell_at_s']:.1f} s" if figures["fell"] else "no"
             print(f"| {gait} | {figures['forward_speed_m_s']:.3f} | {figures['heading_drift_deg']:.1f} | "

@@ -64,3 +64,11 @@ if(GAITFORGE_BENCHMARKS)
     GAITFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GAITFORGE_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   add_dependencies(ga_bench gaitforge-trial)
 endif()
+
+# tools/bench-carry-over.py with gaitforge-server as the "other" server: ratio 1, and --min-ratio enforced.
+if(TARGET gaitforge-server AND TARGET gaitforge-agent)
+  add_test(NAME ga.BenchCarryOverMatchesItself
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_carry_over_test.py ${CMAKE_SOURCE_DIR}
+                   $<TARGET_FILE:gaitforge-trial> $<TARGET_FILE:gaitforge-agent> $<TARGET_FILE:gaitforge-server>)
+  set_tests_properties(ga.BenchCarryOverMatchesItself PROPERTIES TIMEOUT 120)
+endif()

@@ -1,0 +1,159 @@
+#!/usr/bin/python3
+"""Carry-over check: runs each walking gait on gaitforge-server (through gaitforge-trial, as
+tools/compare_gaits.py does) and on another SimSpark server started by the command given, and
+prints forward speed, largest heading drift and falls on both, with the speed ratio other/ours.
+Exits 1 if a ratio is below --min-ratio or a run gave no figures.
+
+  /usr/bin/python3 tools/bench-carry-over.py --server-command "rcssserver3d"
+
+The other server is started fresh per gait. In its command, {agent_port} and {monitor_port}
+become free ports; a command without them must listen on SimSpark's defaults 3100 and 3200.
+gaitforge-agent connects to it with --port/--monitor-port, so the trial (placement, PlayOn,
+ball, ground truth) is the same as gaitforge-trial's. Without --sync the other server is
+assumed to run in real time: each gait takes its length of wall-clock time."""
+import argparse
+import shlex
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from compare_gaits import run_walk_trial, trial_params, walk_figures
+
+# The shipped walking gaits, the ones tools/run-demo.sh compares its best gait with.
+WALKING_GAITS = [f"configs/gaits/{name}.toml" for name in
+                 ("paper-19-sym-best", "paper-19-sym-straight", "walk-2h-best", "paper-ga-walk", "hill-climb-walk")]
+SIMSPARK_AGENT_PORT = 3100
+SIMSPARK_MONITOR_PORT = 3200
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def server_argv(command):
+    """The command split into words, its placeholders replaced; and the agent and monitor ports."""
+    ports = {"agent_port": SIMSPARK_AGENT_PORT, "monitor_port": SIMSPARK_MONITOR_PORT}
+    for key in ports:
+        if "{" + key + "}" in command:
+            ports[key] = free_port()
+    try:
+        words = [word.format(**ports) for word in shlex.split(command)]
+    except (KeyError, IndexError, ValueError) as e:
+        sys.exit(f"bench-carry-over: --server-command {command!r}: {e} (placeholders: {{agent_port}}, {{monitor_port}})")
+    return words, ports["agent_port"], ports["monitor_port"]
+
+
+def wait_until_accepting(server, port, timeout_s):
+    """None once the port accepts a connection, else why not."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if server.poll() is not None:
+            return f"the other server exited with {server.returncode} before port {port} accepted"
+        try:
+            with socket.create_connection(("127.0.0.1", port), timeout=0.5):
+                return None
+        except OSError:
+            time.sleep(0.1)
+    return f"the other server's port {port} did not accept within {timeout_s:g} s"
+
+
+def stop(server):
+    if server.poll() is None:
+        server.terminate()
+        try:
+            server.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            server.kill()
+            server.wait()
+
+
+def run_on_other_server(args, params, fitness):
+    """The walk figures of params on a fresh other server, or a sentence saying why there are none."""
+    argv, agent_port, monitor_port = server_argv(args.server_command)
+    try:
+        server = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    except OSError as e:
+        return f"cannot start the other server {argv[0]}: {e.strerror}"
+    try:
+        failure = wait_until_accepting(server, agent_port, args.startup_timeout)
+        if failure:
+            return failure
+        agent = [str(args.agent_program), "--port", str(agent_port), "--monitor-port", str(monitor_port),
+                 "--params", str(params), "--fitness-out", str(fitness), "--seed", str(args.seed)]
+        if args.sync:
+            agent.append("--sync")
+        try:
+            result = subprocess.run(agent, capture_output=True, text=True, timeout=args.length * 10 + 60)
+        except subprocess.TimeoutExpired:
+            return "the agent did not finish in time"
+        if result.returncode != 0:
+            last = (result.stderr or result.stdout).strip().splitlines()[-1:] or ["no output"]
+            return f"agent failed: {last[0]}"
+        return walk_figures(fitness)
+    finally:
+        stop(server)
+
+
+def cells(figures):
+    if isinstance(figures, str):
+        return [figures, "", ""]
+    fell = f"yes, at {figures['fell_at_s']:.1f} s" if figures["fell"] else "no"
+    return [f"{figures['forward_speed_m_s']:.3f}", f"{figures['heading_drift_max_deg']:.1f}", fell]
+
+
+def speed_ratio(ours, other):
+    """other/ours forward speed, or None where either run gave no figures or ours does not walk forward."""
+    if isinstance(ours, str) or isinstance(other, str) or ours["forward_speed_m_s"] <= 0:
+        return None
+    return other["forward_speed_m_s"] / ours["forward_speed_m_s"]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("gaits", nargs="*", type=Path, help="gait files (default: the shipped walking gaits)")
+    parser.add_argument("--server-command", required=True,
+                        help="starts the other server; {agent_port} and {monitor_port} become free ports")
+    parser.add_argument("--sync", action="store_true", help="the other server runs in agent sync mode")
+    parser.add_argument("--min-ratio", type=float, default=0.9, help="lowest speed ratio other/ours (default 0.9)")
+    parser.add_argument("--trial-program", type=Path, default=Path("build/bin/gaitforge-trial"))
+    parser.add_argument("--agent-program", type=Path, default=Path("build/bin/gaitforge-agent"))
+    parser.add_argument("--length", type=float, default=20.0, help="seconds of gait (default 20)")
+    parser.add_argument("--start", type=float, nargs=3, default=[-14.0, 0.0, 0.0], metavar=("X", "Y", "YAW_DEG"))
+    parser.add_argument("--ball", type=float, nargs=2, default=[14.0, 0.0], metavar=("X", "Y"))
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--startup-timeout", type=float, default=30.0, help="seconds for the other server to accept")
+    args = parser.parse_args()
+    for program in (args.trial_program, args.agent_program):
+        if not program.exists():
+            sys.exit(f"bench-carry-over: {program} does not exist (build it, or give --trial-program/--agent-program)")
+    gaits = args.gaits or [Path(g) for g in WALKING_GAITS]
+
+    print(f"{args.length:g} s from ({args.start[0]:g}, {args.start[1]:g}), yaw {args.start[2]:g} deg, seed {args.seed}; "
+          f"other server: {args.server_command}\n")
+    print("| gait | ours: speed (m/s) | ours: largest drift (deg) | ours: fell "
+          "| other: speed (m/s) | other: largest drift (deg) | other: fell | speed ratio other/ours |")
+    print("|---|---|---|---|---|---|---|---|")
+    short = []
+    with tempfile.TemporaryDirectory(prefix="bench-carry-over-") as scratch:
+        for i, gait in enumerate(gaits):
+            params = Path(scratch) / f"{i}.toml"
+            params.write_text(trial_params(gait, args.length, args.start, args.ball))
+            ours = run_walk_trial(args.trial_program, params, Path(scratch) / f"{i}.ours.toml", args.seed)
+            other = run_on_other_server(args, params, Path(scratch) / f"{i}.other.toml")
+            ratio = speed_ratio(ours, other)
+            if ratio is None or ratio < args.min_ratio:
+                short.append(str(gait))
+            shown = "n/a" if ratio is None else f"{ratio:.3f}"
+            print("| " + " | ".join([str(gait), *cells(ours), *cells(other), shown]) + " |", flush=True)
+    if short:
+        print(f"\nbelow {args.min_ratio:g} or not measured: {', '.join(short)}")
+        sys.exit(1)
+
+
+if __name__ == "__main__":
+    main()
