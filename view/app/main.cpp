@@ -49,5 +49,11 @@ int main(int argc, char** argv) {
   auto& viewer = **created;
   std::printf("listening http=%u\n", static_cast<unsigned>(viewer.http_port()));
   std::fflush(stdout);
-  return viewer.run(true);
+  const int code = viewer.run(true);
+  // What it did, for benchmarks and for a user wondering whether a tab was kept up with.
+  const ViewerStats& stats = viewer.stats();
+  spdlog::info("stats: source_frames={} published={} sent_messages={} sent_bytes={} skipped_messages={} tabs_opened={}",
+               stats.source_frames.load(), stats.published.load(), stats.sent_messages.load(), stats.sent_bytes.load(),
+               stats.skipped_messages.load(), stats.sessions_opened.load());
+  return code;
 }
