@@ -57,7 +57,7 @@ def robot_type(unum):
 
 
 def record(bin_dir, log, record_s):
-    # Real time, as a game is watched (22 sync-mode agents stalled this server at its first cycle).
+    # Real time, as a game is watched.
     server = subprocess.Popen([f"{bin_dir}/gaitforge-server", "--agent-port", "0", "--server-port", "0", "--quiet",
                                "--monitor-log", log, "--monitor-log-every-frame"],
                               stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
@@ -72,7 +72,11 @@ def record(bin_dir, log, record_s):
                 [f"{bin_dir}/gaitforge-agent", "--port", str(ports["agent"]), "--team", team, "--unum", str(unum),
                  "--type", str(robot_type(unum)), "--beam", str(x), str(y), "0", "--gait", GAIT],
                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
-    time.sleep(3)  # every agent connected and beamed, BeforeKickOff
+            # Every new body appears at the same spawn pose until its agent's init and beam move
+            # it; robots built together there overlap, and the exact solver's contact problem
+            # grows so large that one step takes minutes. Team scripts start agents apart too.
+            time.sleep(0.5)
+    time.sleep(1)  # the last agent beamed, BeforeKickOff
     trainer(ports["monitor"], "(playMode PlayOn)")
     time.sleep(record_s)
     for process in agents + [server]:
