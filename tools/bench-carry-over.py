@@ -20,11 +20,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from compare_gaits import run_walk_trial, trial_params, walk_figures
-
-# The shipped walking gaits, the ones tools/run-demo.sh compares its best gait with.
-WALKING_GAITS = [f"configs/gaits/{name}.toml" for name in
-                 ("paper-19-sym-best", "paper-19-sym-straight", "walk-2h-best", "paper-ga-walk", "hill-climb-walk")]
+from compare_gaits import WALKING_GAITS, run_walk_trial, trial_params, walk_figures
 SIMSPARK_AGENT_PORT = 3100
 SIMSPARK_MONITOR_PORT = 3200
 

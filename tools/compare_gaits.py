@@ -17,6 +17,11 @@ import tempfile
 import tomllib
 from pathlib import Path
 
+# The shipped walking gaits (configs/gaits/ also holds turns), relative to the checkout: the demo
+# compares its best gait with them and the carry-over bench runs them.
+WALKING_GAITS = [f"configs/gaits/{name}.toml" for name in
+                 ("paper-19-sym-best", "paper-19-sym-straight", "walk-2h-best", "paper-ga-walk", "hill-climb-walk")]
+
 
 def trial_params(gait, length_s, start, ball):
     """The gait file's text with an absolute family path and the given [trial] settings."""
@@ -65,7 +70,8 @@ def run_walk_trial(trial_program, params, fitness, seed):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("gaits", nargs="+", type=Path, help="gait or params files")
+    parser.add_argument("gaits", nargs="*", type=Path, help="gait or params files")
+    parser.add_argument("--shipped", action="store_true", help="also the shipped walking gaits, after the files given")
     parser.add_argument("--trial-program", type=Path, default=Path("build/bin/gaitforge-trial"))
     parser.add_argument("--length", type=float, default=20.0, help="seconds of gait (default 20)")
     parser.add_argument("--start", type=float, nargs=3, default=[-14.0, 0.0, 0.0], metavar=("X", "Y", "YAW_DEG"))
@@ -79,7 +85,10 @@ def main():
     print("| gait | forward speed (m/s) | final drift (deg) | largest drift (deg) | lateral deviation (m) | fell |")
     print("|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory(prefix="compare-gaits-") as scratch:
-        for i, gait in enumerate(args.gaits):
+        gaits = args.gaits + ([Path(g) for g in WALKING_GAITS] if args.shipped else [])
+        if not gaits:
+            sys.exit("compare_gaits: no gait files (name some, or give --shipped)")
+        for i, gait in enumerate(gaits):
             params = Path(scratch) / f"{i}.toml"
             fitness = Path(scratch) / f"{i}.fitness.toml"
             params.write_text(trial_params(gait, args.length, args.start, args.ball))

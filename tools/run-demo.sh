@@ -26,7 +26,6 @@ best=$out/best.toml
 [[ -f $out/best-validated.toml ]] && best=$out/best-validated.toml
 echo
 echo "How the run's best gait ($best) compares with the shipped ones:"
-/usr/bin/python3 tools/compare_gaits.py "$best" configs/gaits/{paper-19-sym-best,paper-19-sym-straight,walk-2h-best}.toml \
-  configs/gaits/{paper-ga-walk,hill-climb-walk}.toml --length 20
+/usr/bin/python3 tools/compare_gaits.py "$best" --shipped --length 20
 echo
 echo "replay the best gait: build/bin/gaitforge-trial --params $best --fitness-out /tmp/f.toml --trace-out /tmp/t.csv"
