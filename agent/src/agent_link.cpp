@@ -162,9 +162,9 @@ Status frame_error(FramedSocket& socket) {
 
 class Session {
  public:
-  Session(Trial& trial, const ServerAddress& address, const LinkTimeouts& timeouts, asio::io_context& io,
+  Session(AgentProgram& program, const ServerAddress& address, const LinkTimeouts& timeouts, asio::io_context& io,
           const StopSignal* stop)
-      : trial_(trial),
+      : program_(program),
         address_(address),
         timeouts_(timeouts),
         io_(io),
@@ -188,7 +188,7 @@ class Session {
       if (!connected.ok()) return connected;
       has_monitor_ = true;
     }
-    Status sent = agent_.send(trial_.opening_frame(), timeouts_.percept_s);
+    Status sent = agent_.send(program_.opening_frame(), timeouts_.percept_s);
     if (!sent.ok()) return sent;
     return loop();
   }
@@ -196,19 +196,19 @@ class Session {
  private:
   Status loop() {
     Clock::time_point deadline = Clock::now() + to_ms(timeouts_.percept_s);
-    while (!trial_.done()) {
+    while (!program_.done()) {
       if (stop_ != nullptr && stop_->received() != 0) {
-        return stopped_by(stop_->received(), fmt::format("in phase {} after {} percepts", to_string(trial_.phase()),
-                                                          trial_.percepts()));
+        return stopped_by(stop_->received(), fmt::format("in phase {} after {} percepts", program_.phase_name(),
+                                                          program_.percepts()));
       }
       Status monitored = drain_monitor();
       if (!monitored.ok()) return monitored;
       if (std::optional<std::string_view> frame = agent_.decoder().next()) {
-        Expected<CycleOutput> output = trial_.on_percept(*frame);
+        Expected<CycleOutput> output = program_.on_percept(*frame);
         if (!output.ok()) return output.error();
-        if (trial_.phase() != logged_phase_) {
-          logged_phase_ = trial_.phase();
-          spdlog::debug("percept {}: phase {}", trial_.percepts(), to_string(logged_phase_));
+        if (program_.phase_name() != logged_phase_) {
+          logged_phase_ = program_.phase_name();
+          spdlog::debug("percept {}: phase {}", program_.percepts(), logged_phase_);
         }
         for (const std::string& trainer : output->trainer_frames) {
           Status sent = monitor_.send(trainer, timeouts_.percept_s);
@@ -222,16 +222,16 @@ class Session {
       if (agent_.decoder().failed()) return frame_error(agent_);
       if (agent_.closed()) {
         return Error{fmt::format("the server closed the agent connection after {} percepts ({}), in phase {}",
-                                 trial_.percepts(), agent_.close_reason(), to_string(trial_.phase()))};
+                                 program_.percepts(), agent_.close_reason(), program_.phase_name())};
       }
       if (has_monitor_ && monitor_.closed()) {
         return Error{fmt::format("the server closed the monitor connection ({}), in phase {}", monitor_.close_reason(),
-                                 to_string(trial_.phase()))};
+                                 program_.phase_name())};
       }
       const Clock::time_point now = Clock::now();
       if (now >= deadline) {
         return Error{fmt::format("no percept from the server for {} s (after {} percepts, in phase {})", timeouts_.percept_s,
-                                 trial_.percepts(), to_string(trial_.phase()))};
+                                 program_.percepts(), program_.phase_name())};
       }
       // A monitor frame is read as it comes, before the percept after it: what the trial sees
       // of the scene at each percept must not depend on which socket the kernel fills first.
@@ -251,7 +251,7 @@ class Session {
     if (!has_monitor_) return success();
     bool ask_for_full_state = false;
     while (std::optional<std::string_view> frame = monitor_.decoder().next()) {
-      Status applied = trial_.on_monitor_frame(*frame);
+      Status applied = program_.on_monitor_frame(*frame);
       if (!applied.ok()) {
         if (++bad_monitor_frames_ <= 3) spdlog::warn("{}", applied.error().message());
         ask_for_full_state = true;
@@ -268,7 +268,7 @@ class Session {
     return success();
   }
 
-  Trial& trial_;
+  AgentProgram& program_;
   const ServerAddress& address_;
   const LinkTimeouts& timeouts_;
   asio::io_context& io_;
@@ -277,18 +277,18 @@ class Session {
   FramedSocket monitor_;
   bool has_monitor_ = false;
   int bad_monitor_frames_ = 0;
-  Phase logged_phase_ = Phase::awaiting_first_percept;
+  std::string logged_phase_;
 };
 
 }  // namespace
 
-Status run_trial(Trial& trial, const ServerAddress& address, const LinkTimeouts& timeouts, StopSignal* stop) {
+Status run_agent(AgentProgram& program, const ServerAddress& address, const LinkTimeouts& timeouts, StopSignal* stop) {
   if (stop != nullptr) {
-    Session session(trial, address, timeouts, stop->io(), stop);
+    Session session(program, address, timeouts, stop->io(), stop);
     return session.run();
   }
   asio::io_context io;
-  Session session(trial, address, timeouts, io, nullptr);
+  Session session(program, address, timeouts, io, nullptr);
   return session.run();
 }
 

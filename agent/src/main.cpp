@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
     trial.set_trace(&*trace);
   }
 
-  Status ran = run_trial(trial, address, {}, &stop);
+  Status ran = run_agent(trial, address, {}, &stop);
   if (trace) {
     Status closed = trial.close_trace();
     if (!closed.ok()) return fail(closed.error().message());

@@ -46,7 +46,7 @@ Replayed replay(const std::vector<std::string>& frames, AgentConfig config = {})
   EXPECT_TRUE(trace.ok());
   trial.set_trace(&*trace);
   Replayed out;
-  out.result = run_trial(trial, {"127.0.0.1", server.port(), std::nullopt}, {2.0, 5.0});
+  out.result = run_agent(trial, {"127.0.0.1", server.port(), std::nullopt}, {2.0, 5.0});
   EXPECT_TRUE(trial.close_trace().ok());
   out.percepts = trial.percepts();
   out.outcome = trial.outcome();
@@ -173,7 +173,7 @@ TEST(AgentReplay, UnreachableServerIsAnError) {
   const int port = probe.local_endpoint().port();
   probe.close();
   Trial trial(AgentConfig{});
-  const Status result = run_trial(trial, {"127.0.0.1", port, std::nullopt}, {2.0, 2.0});
+  const Status result = run_agent(trial, {"127.0.0.1", port, std::nullopt}, {2.0, 2.0});
   ASSERT_FALSE(result.ok());
   EXPECT_NE(result.error().message().find(fmt::format("cannot connect to the agent port at 127.0.0.1:{}", port)), std::string::npos)
       << result.error().message();

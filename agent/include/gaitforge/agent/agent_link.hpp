@@ -9,7 +9,7 @@
 
 #include "gaitforge/error/expected.hpp"
 #include "gaitforge/agent/stop_signal.hpp"
-#include "gaitforge/agent/trial.hpp"
+#include "gaitforge/agent/agent_program.hpp"
 
 namespace gaitforge::agent {
 
@@ -25,11 +25,11 @@ struct LinkTimeouts {
                             // most one send may wait for a server that does not read
 };
 
-// Connects, runs `trial` until it is done, and closes both connections. Errors name the cause:
-// cannot connect, the server closed a connection, no percept within the timeout, a bad frame,
-// a signal caught by `stop` (then at once, whatever the link waited for), or the trial's own
-// errors (refused init ...).
-Status run_trial(Trial& trial, const ServerAddress& address, const LinkTimeouts& timeouts = {},
-                       StopSignal* stop = nullptr);
+// Connects, runs `program` until it is done, and closes both connections. Errors name the
+// cause: cannot connect, the server closed a connection, no percept within the timeout, a bad
+// frame, a signal caught by `stop` (then at once, whatever the link waited for), or the
+// program's own errors (refused init ...).
+Status run_agent(AgentProgram& program, const ServerAddress& address, const LinkTimeouts& timeouts = {},
+                 StopSignal* stop = nullptr);
 
 }  // namespace gaitforge::agent

@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gaitforge/agent/agent_program.hpp"
 #include "gaitforge/agent/fitness.hpp"
 #include "gaitforge/agent/gait_file.hpp"
 #include "gaitforge/agent/ground_truth_tracker.hpp"
@@ -50,23 +51,16 @@ inline constexpr int kPlaceTimeoutCycles = 100;
 inline constexpr double kPlacementHeightM = 0.4;
 inline constexpr double kBallRadiusM = 0.042;
 
-struct CycleOutput {
-  std::string agent_frame;                  // payload for the agent port, ends in (syn)
-  std::vector<std::string> trainer_frames;  // payloads for the monitor port, one command each
-};
-
-class Trial {
+class Trial : public AgentProgram {
  public:
   explicit Trial(AgentConfig config);
 
-  // The first frame, sent on connect: (scene ...)(syn).
-  std::string opening_frame() const;
+  std::string opening_frame() const override;
 
-  // One percept frame in, this cycle's commands out. Errors: a percept that does not parse, a
-  // refused init, a robot the monitor never shows, a move the server never carries out.
-  Expected<CycleOutput> on_percept(std::string_view frame);
-  // One monitor frame; an error names the frame.
-  Status on_monitor_frame(std::string_view frame);
+  // Errors: a percept that does not parse, a refused init, a robot the monitor never shows, a
+  // move the server never carries out.
+  Expected<CycleOutput> on_percept(std::string_view frame) override;
+  Status on_monitor_frame(std::string_view frame) override;
 
   // Rows go to `trace` once their ZMP is known (kZmpHalfWindowSamples monitor frames later).
   void set_trace(TraceWriter* trace) { trace_ = trace; }
@@ -74,13 +68,14 @@ class Trial {
   Status close_trace();
 
   Phase phase() const { return phase_; }
-  bool done() const { return phase_ == Phase::done; }
+  bool done() const override { return phase_ == Phase::done; }
+  std::string_view phase_name() const override { return to_string(phase_); }
   // The result so far; final once done(). Needs ground truth (a trainer connection) for the
   // distances; without one d_ball_m comes from the last vision of the ball (mypos/ballpos when
   // the server sends them) and distance_m is NaN.
   TrialOutcome outcome() const;
 
-  int percepts() const { return percepts_; }
+  int percepts() const override { return percepts_; }
   std::optional<int> unum() const { return unum_; }
   std::optional<protocol::FieldSide> side() const { return side_; }
   const JointAngles& measured_deg() const { return measured_deg_; }
