@@ -5,6 +5,8 @@ add_library(gaitforge_agent
   src/gyro_feedback.cpp
   src/phase_reset.cpp
   src/motion_template.cpp
+  src/keyframe_template.cpp
+  src/motion_player.cpp
   src/gait_file.cpp
   src/motion_plan.cpp
   src/joint_controller.cpp

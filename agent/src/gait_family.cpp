@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "gaitforge/nao/paper_walk.hpp"
+#include "keyframe_template.hpp"
 #include "motion_template.hpp"
 #include "toml_reader.hpp"
 
@@ -97,19 +98,30 @@ FamilyPhaseReset read_phase_reset(const Reader& reader, const toml::node& node, 
 
 GaitFamily read_family(const Reader& reader, const toml::table& root) {
   // [speed], [range] and [family].repair are the optimiser's; they are checked by ga/.
-  reader.only_keys(root, "", {"family", "genes", "motion", "mirror", "gyro_feedback", "phase_reset", "speed", "range"});
   GaitFamily family;
   const toml::node* header = root.get("family");
   if (header == nullptr) reader.fail(&root, "family", "missing table [family] (name, kind)");
   const toml::table& about = reader.table_of(*header, "family");
   family.name = reader.string_in(about, "family", "name");
   const std::string kind = reader.string_in(about, "family", "kind");
-  if (kind != "periodic") {
-    reader.fail(about.get("kind"), "family.kind", "only \"periodic\" families are read by this agent");
+  if (kind != "periodic" && kind != "keyframes") {
+    reader.fail(about.get("kind"), "family.kind", "expected \"periodic\" (a gait) or \"keyframes\" (a finite motion)");
+  }
+  family.kind = kind == "periodic" ? FamilyKind::periodic : FamilyKind::keyframes;
+  if (family.kind == FamilyKind::keyframes) {
+    reader.only_keys(root, "", {"family", "genes", "keyframe"});
+  } else {
+    reader.only_keys(root, "", {"family", "genes", "motion", "mirror", "gyro_feedback", "phase_reset", "speed", "range"});
   }
   const toml::node* genes = root.get("genes");
   if (genes == nullptr) reader.fail(&root, "genes", "missing table [genes]");
   family.genes = read_gene_names(reader, reader.table_of(*genes, "genes"));
+  if (family.kind == FamilyKind::keyframes) {
+    const toml::node* keyframes = root.get("keyframe");
+    if (keyframes == nullptr) reader.fail(&root, "keyframe", "a keyframe family needs [[keyframe]] tables");
+    family.keyframes = read_keyframes(reader, *keyframes, family.genes);
+    return family;
+  }
   const toml::node* motion = root.get("motion");
   if (motion == nullptr) reader.fail(&root, "motion", "missing table [motion]");
   MotionTemplate periodic = read_motion_template(reader, reader.table_of(*motion, "motion"), "motion", family.genes);
@@ -124,7 +136,8 @@ GaitFamily read_family(const Reader& reader, const toml::table& root) {
 }
 
 double value_of(const FamilyValue& value, std::span<const double> genes) {
-  return value.gene == FamilyValue::kConstant ? value.constant : genes[value.gene];
+  if (value.gene == FamilyValue::kConstant) return value.constant;
+  return value.negated ? -genes[value.gene] : genes[value.gene];
 }
 
 JointOscillator realise(const FamilyJoint& joint, std::span<const double> genes) {
@@ -190,6 +203,7 @@ Expected<FourierGait> decode(const GaitFamily& family, std::span<const double> g
   if (genes.size() != family.genes.size()) {
     return Error{fmt::format("family {}: {} genes given, the family has {}", family.name, genes.size(), family.genes.size())};
   }
+  if (family.kind != FamilyKind::periodic) return Error{fmt::format("family {}: a keyframe family is no gait", family.name)};
   FourierGait gait;
   gait.period_s = value_of(family.period_s, genes);
   if (!(gait.period_s > 0.0)) return Error{fmt::format("family {}: the period must be > 0 s, is {}", family.name, gait.period_s)};
@@ -199,6 +213,23 @@ Expected<FourierGait> decode(const GaitFamily& family, std::span<const double> g
     gait.joints.push_back(mirrored(*from, rule));
   }
   return gait;
+}
+
+Expected<KeyframeMotion> decode_keyframes(const GaitFamily& family, std::span<const double> genes) {
+  if (family.kind != FamilyKind::keyframes) return Error{fmt::format("family {}: a periodic family is no finite motion", family.name)};
+  if (genes.size() != family.genes.size()) {
+    return Error{fmt::format("family {}: {} genes given, the family has {}", family.name, genes.size(), family.genes.size())};
+  }
+  KeyframeMotion motion;
+  for (const FamilyKeyframe& keyframe : family.keyframes) {
+    Keyframe out{value_of(keyframe.duration_s, genes), {}};
+    if (!(out.duration_s > 0.0)) {
+      return Error{fmt::format("family {}: keyframe {} lasts {} s, must be > 0", family.name, motion.keyframes.size() + 1, out.duration_s)};
+    }
+    for (const auto& [joint, value] : keyframe.targets_deg) out.targets.push_back({joint, value_of(value, genes)});
+    motion.keyframes.push_back(std::move(out));
+  }
+  return motion;
 }
 
 std::vector<GyroFeedback> decode_feedback(const GaitFamily& family, std::span<const double> genes) {

@@ -7,6 +7,7 @@
 #include <fmt/ranges.h>
 
 #include "gaitforge/agent/gait_family.hpp"
+#include "keyframe_template.hpp"
 #include "motion_template.hpp"
 #include "toml_reader.hpp"
 
@@ -125,13 +126,16 @@ GaitFamily read_family_key(const Reader& reader, const toml::node& node, const s
 }
 
 GaitFile read_file(const Reader& reader, const toml::table& root, const std::filesystem::path& base_dir) {
-  reader.only_keys(root, "", {"family", "genes", "gait", "trial", "control", "fitness"});
+  reader.only_keys(root, "", {"family", "genes", "gait", "keyframe", "trial", "control", "fitness"});
   const toml::node* genes = root.get("genes");
   const toml::node* gait = root.get("gait");
+  const toml::node* keyframes = root.get("keyframe");
   const toml::node* family_key = root.get("family");
-  if ((genes == nullptr) == (gait == nullptr)) {
-    reader.fail(genes != nullptr ? genes : gait, "genes/gait",
-                "give exactly one of [genes] (the paper's 19-parameter walk, or the genes of `family`) or [gait] (general)");
+  if ((genes != nullptr) + (gait != nullptr) + (keyframes != nullptr) != 1) {
+    const toml::node* first = genes != nullptr ? genes : gait != nullptr ? gait : keyframes;
+    reader.fail(first, "genes/gait/keyframe",
+                "give exactly one of [genes] (the paper's 19-parameter walk, or the genes of `family`), [gait] (a general "
+                "gait) or [[keyframe]] tables (a general finite motion)");
   }
   if (family_key != nullptr && genes == nullptr) reader.fail(family_key, "family", "a family needs [genes]");
   GaitFile file;
@@ -143,14 +147,23 @@ GaitFile read_file(const Reader& reader, const toml::table& root, const std::fil
       const std::string& name = family.genes[family.period_s.gene];
       reader.fail(gene_table.get(name), fmt::format("genes.{}", name), "the period must be > 0 s");
     }
-    Expected<FourierGait> decoded = decode(family, values);
-    if (!decoded.ok()) reader.fail(genes, "genes", decoded.error().message());
-    file.gait = std::move(*decoded);
-    file.feedback = decode_feedback(family, values);
-    file.phase_reset = decode_phase_reset(family, values);
+    if (family.kind == FamilyKind::keyframes) {
+      Expected<KeyframeMotion> motion = decode_keyframes(family, values);
+      if (!motion.ok()) reader.fail(genes, "genes", motion.error().message());
+      file.motion = std::move(*motion);
+    } else {
+      Expected<FourierGait> decoded = decode(family, values);
+      if (!decoded.ok()) reader.fail(genes, "genes", decoded.error().message());
+      file.gait = std::move(*decoded);
+      file.feedback = decode_feedback(family, values);
+      file.phase_reset = decode_phase_reset(family, values);
+    }
+  } else if (keyframes != nullptr) {
+    GaitFamily family{"keyframe", FamilyKind::keyframes, {}, {}, {}, {}, {}, {}, read_keyframes(reader, *keyframes, {})};
+    file.motion = *decode_keyframes(family, {});
   } else {
     const MotionTemplate motion = read_motion_template(reader, reader.table_of(*gait, "gait"), "gait", {});
-    file.gait = *decode(GaitFamily{"gait", {}, motion.period_s, motion.joints, {}, {}, {}}, {});
+    file.gait = *decode(GaitFamily{"gait", FamilyKind::periodic, {}, motion.period_s, motion.joints, {}, {}, {}, {}}, {});
   }
   if (const toml::node* trial = root.get("trial")) file.trial = read_trial(reader, reader.table_of(*trial, "trial"));
   if (const toml::node* control = root.get("control")) {

@@ -7,11 +7,14 @@ namespace gaitforge::agent {
 FamilyValue read_family_value(const Reader& reader, const toml::node& node, const std::string& name,
                               const std::vector<std::string>& genes) {
   if (const std::optional<std::string> gene = node.value_exact<std::string>()) {
-    const auto found = std::find(genes.begin(), genes.end(), *gene);
+    auto found = std::find(genes.begin(), genes.end(), *gene);
+    // "-name" is the negative of gene `name` (unless a gene is called "-name").
+    const bool negated = found == genes.end() && gene->starts_with('-');
+    if (negated) found = std::find(genes.begin(), genes.end(), gene->substr(1));
     if (found == genes.end()) {
       reader.fail(&node, name, genes.empty() ? "expected a number" : fmt::format("'{}' is not a gene of [genes]", *gene));
     }
-    return {0.0, static_cast<std::size_t>(found - genes.begin())};
+    return {0.0, static_cast<std::size_t>(found - genes.begin()), negated};
   }
   return {reader.number(node, name), FamilyValue::kConstant};
 }
@@ -25,14 +28,14 @@ FamilyValue read_value_in(const Reader& reader, const toml::table& table, std::s
                          : read_family_value(reader, *node, Reader::qualified(table_name, key), genes);
 }
 
+}  // namespace
+
 nao::JointId joint_named(const Reader& reader, const toml::node* where, std::string_view joint, const std::string& name) {
   std::optional<nao::JointId> id = nao::joint_by_effector(joint);
   if (!id) id = nao::joint_by_perceptor(joint);
   if (!id) reader.fail(where, name, "unknown joint (use an effector name such as lle3 or a perceptor name such as llj3)");
   return *id;
 }
-
-}  // namespace
 
 nao::JointId read_joint_name(const Reader& reader, const toml::table& table, std::string_view name, std::string_view key) {
   return joint_named(reader, table.get(key), reader.string_in(table, "", key), std::string(name));

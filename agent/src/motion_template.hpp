@@ -21,10 +21,13 @@ struct MotionTemplate {
 MotionTemplate read_motion_template(const Reader& reader, const toml::table& table, std::string_view table_name,
                                     const std::vector<std::string>& genes);
 
-// A value that is a number or the name of one of `genes` (with none, a number).
+// A value that is a number, the name of one of `genes`, or "-name" for its negative (with no
+// genes, a number).
 FamilyValue read_family_value(const Reader& reader, const toml::node& node, const std::string& name,
                               const std::vector<std::string>& genes);
 
+// The joint `joint` names (effector or perceptor name); `where` and `name` place the error.
+nao::JointId joint_named(const Reader& reader, const toml::node* where, std::string_view joint, const std::string& name);
 // A joint named by its effector (lle3) or perceptor (llj3) name, from table[key].
 nao::JointId read_joint_name(const Reader& reader, const toml::table& table, std::string_view name, std::string_view key);
 // The same for an array element or any node holding the name.

@@ -8,6 +8,8 @@ gaitforge_add_test(agent_tests
     gyro_feedback_test.cpp
     turn_family_test.cpp
     motion_plan_test.cpp
+    motion_player_test.cpp
+    keyframe_family_test.cpp
     joint_controller_test.cpp
     fitness_test.cpp
     ground_truth_test.cpp

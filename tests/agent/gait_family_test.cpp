@@ -25,6 +25,27 @@ std::vector<double> random_genes(std::size_t count, std::uint32_t seed) {
   return genes;
 }
 
+// A keyframe family's limits are its genes' bounds: every target a gene gives (negated for
+// "-name") lies inside the stops of the joint it drives, and every duration is > 0.
+void expect_gene_bounds_inside_the_stops(const GaitFamily& family, const toml::table& genes) {
+  auto bounds = [&](std::size_t gene) {
+    const toml::array& pair = *genes[family.genes[gene]].as_array();
+    return std::pair{*pair[0].value<double>(), *pair[1].value<double>()};
+  };
+  for (const FamilyKeyframe& keyframe : family.keyframes) {
+    if (keyframe.duration_s.gene != FamilyValue::kConstant) {
+      EXPECT_GT(bounds(keyframe.duration_s.gene).first, 0.0);
+    }
+    for (const auto& [joint, value] : keyframe.targets_deg) {
+      if (value.gene == FamilyValue::kConstant) continue;
+      const auto [low, high] = bounds(value.gene);
+      const nao::JointSpec& spec = nao::joint(joint);
+      EXPECT_GE(value.negated ? -high : low, spec.low_deg) << family.genes[value.gene] << " on " << spec.effector;
+      EXPECT_LE(value.negated ? -low : high, spec.high_deg) << family.genes[value.gene] << " on " << spec.effector;
+    }
+  }
+}
+
 TEST(AgentGaitFamily, ThePaperFamilyFileIsTheBuiltInFamily) {
   const Expected<GaitFamily> file = load_gait_family(kFamilies / "paper-19.toml");
   ASSERT_TRUE(file.ok()) << file.error().message();
@@ -53,6 +74,10 @@ TEST(AgentGaitFamily, EveryShippedFamilyLoadsAndItsLimitsMatchTheDatasheet) {
     ASSERT_TRUE(family.ok()) << family.error().message();
     ++count;
     const toml::table root = toml::parse_file(entry.path().string());
+    if (family->kind == FamilyKind::keyframes) {
+      expect_gene_bounds_inside_the_stops(*family, *root["genes"].as_table());
+      continue;
+    }
     // Every joint the family moves has a speed and a range limit that name it.
     std::set<std::string> speed_joints;
     std::set<std::string> range_joints;
@@ -161,8 +186,10 @@ TEST(AgentGaitFamily, BadFamiliesNameFileLineAndKey) {
             "f.toml:10: motion.joints.lle4.offset_deg: 'B' is not a gene of [genes]");
   EXPECT_EQ(family_error(head + "[motion]\nperiod_s = \"T\"\n[[mirror]]\njoint = \"rle4\"\nfrom = \"lle4\"\n"),
             "f.toml:9: mirror.from: names no joint of [motion.joints]");
+  EXPECT_EQ(family_error("[family]\nname = \"x\"\nkind = \"cyclic\"\n[genes]\nA = [0, 1]\n"),
+            "f.toml:3: family.kind: expected \"periodic\" (a gait) or \"keyframes\" (a finite motion)");
   EXPECT_EQ(family_error("[family]\nname = \"x\"\nkind = \"keyframes\"\n[genes]\nA = [0, 1]\n"),
-            "f.toml:3: family.kind: only \"periodic\" families are read by this agent");
+            "f.toml:1: keyframe: a keyframe family needs [[keyframe]] tables");
   EXPECT_EQ(family_error(head), "f.toml:1: motion: missing table [motion]");
 }
 

@@ -111,8 +111,8 @@ TEST(AgentGaitFile, BadFilesNameFileLineAndKey) {
   EXPECT_EQ(error_of("[gait]\nperiod_s = 1\n[gait.joints.lle3]\namplitude_deg = [1, 2]\nphase_rad = [0]\n"),
             "bad.toml:5: gait.joints.lle3.phase_rad: expected 2 numbers, found 1");
   EXPECT_EQ(error_of("[trial]\nlength_s = 3\n"),
-            "bad.toml: genes/gait: give exactly one of [genes] (the paper's 19-parameter walk, or the genes of `family`) or "
-            "[gait] (general)");
+            "bad.toml: genes/gait/keyframe: give exactly one of [genes] (the paper's 19-parameter walk, or the genes of "
+            "`family`), [gait] (a general gait) or [[keyframe]] tables (a general finite motion)");
   EXPECT_EQ(error_of("[gait]\nperiod_s = 1\n[control]\ngain_per_cycle = 2\n"), "bad.toml:4: control.gain_per_cycle: must lie in (0, 1]");
   EXPECT_EQ(error_of("[gait\nperiod_s = 1\n").rfind("bad.toml:1: ", 0), 0u);
 }

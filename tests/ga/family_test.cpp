@@ -112,6 +112,25 @@ TEST(ga_family, BadFamiliesNameFileLineAndKey) {
   EXPECT_EQ(error_of(speed), "f.toml:15: speed.max_deg_s: must be > 0");
 }
 
+TEST(ga_family, AKeyframeFamilyGivesGenesAndNoLimits) {
+  const auto family = parse_family(R"([family]
+name = "kneel"
+kind = "keyframes"
+[genes]
+knee = [-120.0, -10.0]
+fold_s = [0.2, 1.0]
+[[keyframe]]
+duration_s = "fold_s"
+joints = { lle4 = "knee", rle4 = "knee" }
+)",
+                                   "kneel.toml");
+  ASSERT_TRUE(family.ok()) << family.error().message();
+  ASSERT_EQ(family->genes.size(), 2u);
+  EXPECT_EQ(family->genes[1].name, "fold_s");
+  EXPECT_TRUE(family->speed_limits.empty());
+  EXPECT_EQ(realise(*family, Genome{-50.0, 0.5}).verdict, Verdict::kept);
+}
+
 TEST(ga_family, BoundsViolationNamesTheGene) {
   const Family f = family();
   EXPECT_EQ(bounds_violation({-30.0, 10.0, 5.0, 0.8}, f.genes), "");

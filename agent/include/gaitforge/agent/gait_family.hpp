@@ -1,6 +1,7 @@
 // A gait family (configs/families/*.toml, ARCHITECTURE.md "Params file"): a template motion
-// whose values are numbers or gene names, loaded once into an immutable value; decode() turns a
-// genome into the gait it stands for. The genes' bounds and coupled constraints in the same file
+// whose values are numbers or gene names, loaded once into an immutable value. A periodic family
+// ([motion], mirror rules, feedback) decodes into a gait (decode()); a keyframe family
+// ([[keyframe]] tables) into a finite motion (decode_keyframes()). The genes' bounds and coupled constraints in the same file
 // are the optimiser's (ga/), the agent reads only the gene names and the motion.
 #pragma once
 
@@ -10,21 +11,25 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "gaitforge/agent/fourier_gait.hpp"
 #include "gaitforge/agent/gyro_feedback.hpp"
+#include "gaitforge/agent/keyframe_motion.hpp"
 #include "gaitforge/agent/phase_reset.hpp"
 #include "gaitforge/error/expected.hpp"
 #include "gaitforge/nao/joints.hpp"
 
 namespace gaitforge::agent {
 
-// A template value: a constant, or the value of the family's gene `gene`.
+// A template value: a constant, or the value of the family's gene `gene` (its negative when
+// `negated`: written "-name", for the mirrored roll and yaw joints of a symmetric motion).
 struct FamilyValue {
   static constexpr std::size_t kConstant = static_cast<std::size_t>(-1);
   double constant = 0.0;
   std::size_t gene = kConstant;
+  bool negated = false;
 };
 
 struct FamilyHarmonic {
@@ -62,14 +67,24 @@ struct FamilyPhaseReset {
   FamilyValue right_shift_periods{0.5, FamilyValue::kConstant};
 };
 
+// One [[keyframe]] of a keyframe family: its duration and joint targets, numbers or genes.
+struct FamilyKeyframe {
+  FamilyValue duration_s;
+  std::vector<std::pair<nao::JointId, FamilyValue>> targets_deg;
+};
+
+enum class FamilyKind { periodic, keyframes };
+
 struct GaitFamily {
   std::string name;
+  FamilyKind kind = FamilyKind::periodic;
   std::vector<std::string> genes;  // in the family file's order: the genome's order
   FamilyValue period_s;
   std::vector<FamilyJoint> joints;
   std::vector<MirrorRule> mirrors;
   std::vector<FamilyGyroFeedback> gyro_feedback;  // none: an open-loop gait
   std::optional<FamilyPhaseReset> phase_reset;    // none: the gait's clock runs on its own
+  std::vector<FamilyKeyframe> keyframes;          // kind keyframes: the motion, in order
 };
 
 // The paper's 19-gene symmetric walk (A1..A6, phi1..phi6, C1..C6, T): the family of a params
@@ -83,6 +98,10 @@ Expected<GaitFamily> load_gait_family(const std::filesystem::path& path);
 // The gait of `genes` (one value per family gene, in order). Errors: a count that does not match,
 // a period that is not > 0.
 Expected<FourierGait> decode(const GaitFamily& family, std::span<const double> genes);
+
+// The finite motion of `genes` (kind keyframes). Errors: a count that does not match, a
+// duration that is not > 0.
+Expected<KeyframeMotion> decode_keyframes(const GaitFamily& family, std::span<const double> genes);
 
 // The closed-loop terms of `genes` (as many as the family's genes); a gain of 0 gives no term,
 // so all gains 0 is the open-loop gait exactly.

@@ -1,6 +1,7 @@
 // Gait and params files (TOML): [genes] of a gait family (`family = "path"`, absent = the paper's
-// 19-gene walk) or a general [gait], plus [trial], [control] and [fitness]. One format for
-// configs/gaits/*.toml and the GA's params files.
+// 19-gene walk), a general [gait] or general [[keyframe]] tables, plus [trial], [control] and
+// [fitness]. One format for configs/gaits/*.toml, configs/motions/*.toml and the GA's params
+// files. The genes of a keyframe family, or [[keyframe]] tables, make a finite motion (`motion`).
 #pragma once
 
 #include <cstdint>
@@ -12,6 +13,7 @@
 #include "gaitforge/agent/fitness.hpp"
 #include "gaitforge/agent/fourier_gait.hpp"
 #include "gaitforge/agent/gyro_feedback.hpp"
+#include "gaitforge/agent/keyframe_motion.hpp"
 #include "gaitforge/agent/phase_reset.hpp"
 #include "gaitforge/error/expected.hpp"
 
@@ -37,7 +39,8 @@ struct ControlSettings {
 };
 
 struct GaitFile {
-  FourierGait gait;
+  FourierGait gait;  // empty (no joints) in a file that holds a finite motion
+  std::optional<KeyframeMotion> motion;  // a keyframe family's genes or [[keyframe]] tables
   std::vector<GyroFeedback> feedback;  // the family's closed-loop terms; none: open loop
   std::optional<PhaseReset> phase_reset;  // none: the gait's clock runs on its own
   TrialSettings trial;
