@@ -4,6 +4,7 @@ add_library(gaitforge_agent
   src/gait_family.cpp
   src/gyro_feedback.cpp
   src/phase_reset.cpp
+  src/heading_control.cpp
   src/motion_template.cpp
   src/keyframe_template.cpp
   src/motion_player.cpp

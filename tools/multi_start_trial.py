@@ -8,7 +8,8 @@ from the exact start of [trial] (docs/RESULTS.md: heading drift depends on the s
              "--start=0,0,0", "--start=0.07,-0.05,3", "--start=-0.06,0.08,-3"]
 
 Each --start dx,dy,dyaw_deg moves [trial] start; the fitness file written holds the mean
-fitness over the trials, and for the figures the worst trial's: the slowest forward speed, the
+fitness over the trials (--combine worst: the largest, so a gait scores only as well as its worst
+start), and for the figures the worst trial's: the slowest forward speed, the
 largest |heading drift| and lateral deviation, fell if any fell; trial_fitness lists them all."""
 import argparse
 import re
@@ -37,6 +38,8 @@ def main():
     parser.add_argument("--trial-program", required=True)
     parser.add_argument("--start", action="append", required=True, metavar="DX,DY,DYAW_DEG",
                         help="a start offset (repeatable; --start=-0.1,0,2 for a negative one)")
+    parser.add_argument("--combine", choices=["mean", "worst"], default="mean",
+                        help="the fitness written: the mean over the starts, or the worst (largest)")
     args = parser.parse_args()
     text = args.params.read_text()
     results = []
@@ -50,10 +53,11 @@ def main():
             sys.exit(f"multi_start_trial: the trial from start {i} ({start}) exited {run.returncode}")
         with open(fitness, "rb") as f:
             results.append(tomllib.load(f))
-    mean = sum(r["fitness"] for r in results) / len(results)
+    fitnesses = [r["fitness"] for r in results]
+    combined = max(fitnesses) if args.combine == "worst" else sum(fitnesses) / len(fitnesses)
     lines = [
-        "# multi_start_trial: mean fitness over the starts; figures of the worst trial",
-        f"fitness = {mean!r}",
+        f"# multi_start_trial: {args.combine} fitness over the starts; figures of the worst trial",
+        f"fitness = {combined!r}",
         f"trial_fitness = [{', '.join(repr(r['fitness']) for r in results)}]",
         f"fell = {'true' if any(r['fell'] for r in results) else 'false'}",
         f"forward_speed_m_s = {min(r['forward_speed_m_s'] for r in results)!r}",

@@ -51,6 +51,15 @@ std::vector<MirrorRule> read_mirrors(const Reader& reader, const toml::node& nod
   return out;
 }
 
+// A closed-loop term's `joints = [...]`; `name` is the key's qualified name in errors.
+std::vector<nao::JointId> read_joint_list(const Reader& reader, const toml::table& term, const std::string& name) {
+  const toml::node* joints = term.get("joints");
+  if (joints == nullptr) reader.fail(&term, name, "missing");
+  std::vector<nao::JointId> out;
+  for (const toml::node& joint : reader.array_of(*joints, name, 0)) out.push_back(read_joint_node(reader, joint, name));
+  return out;
+}
+
 std::vector<FamilyGyroFeedback> read_gyro_feedback(const Reader& reader, const toml::node& node,
                                                    const std::vector<std::string>& genes) {
   const toml::array* terms = node.as_array();
@@ -60,11 +69,7 @@ std::vector<FamilyGyroFeedback> read_gyro_feedback(const Reader& reader, const t
     const toml::table& term = reader.table_of(item, "gyro_feedback");
     reader.only_keys(term, "gyro_feedback", {"joints", "axis", "gain_deg_per_deg_s"});
     FamilyGyroFeedback feedback;
-    const toml::node* joints = term.get("joints");
-    if (joints == nullptr) reader.fail(&term, "gyro_feedback.joints", "missing");
-    for (const toml::node& joint : reader.array_of(*joints, "gyro_feedback.joints", 0)) {
-      feedback.joints.push_back(read_joint_node(reader, joint, "gyro_feedback.joints"));
-    }
+    feedback.joints = read_joint_list(reader, term, "gyro_feedback.joints");
     const std::string axis = reader.string_in(term, "gyro_feedback", "axis");
     if (axis != "pitch" && axis != "roll") {
       reader.fail(term.get("axis"), "gyro_feedback.axis", "expected \"pitch\" (the gyro's x rate) or \"roll\" (its y rate)");
@@ -96,6 +101,42 @@ FamilyPhaseReset read_phase_reset(const Reader& reader, const toml::node& node, 
   return reset;
 }
 
+FamilyHeadingControl read_heading_control(const Reader& reader, const toml::node& node, const std::vector<std::string>& genes) {
+  const toml::table& table = reader.table_of(node, "heading_control");
+  reader.only_keys(table, "heading_control", {"error_limit_deg", "average_periods", "steer"});
+  FamilyHeadingControl control;
+  if (const toml::node* limit = table.get("error_limit_deg")) {
+    control.error_limit_deg = read_family_value(reader, *limit, "heading_control.error_limit_deg", genes);
+    if (control.error_limit_deg.gene == FamilyValue::kConstant && !(control.error_limit_deg.constant > 0.0)) {
+      reader.fail(limit, "heading_control.error_limit_deg", "must be > 0 deg");
+    }
+  }
+  if (const toml::node* average = table.get("average_periods")) {
+    control.average_periods = read_family_value(reader, *average, "heading_control.average_periods", genes);
+    if (control.average_periods.gene == FamilyValue::kConstant && control.average_periods.constant < 0.0) {
+      reader.fail(average, "heading_control.average_periods", "must be >= 0 periods");
+    }
+  }
+  const toml::node* steer = table.get("steer");
+  if (steer == nullptr || !steer->is_array_of_tables()) {
+    reader.fail(steer != nullptr ? steer : &table, "heading_control.steer", "expected [[heading_control.steer]] tables");
+  }
+  for (const toml::node& item : *steer->as_array()) {
+    const toml::table& term = reader.table_of(item, "heading_control.steer");
+    reader.only_keys(term, "heading_control.steer", {"joints", "gain_deg_per_deg", "feedforward_deg_per_deg_s"});
+    FamilyHeadingSteer out;
+    out.joints = read_joint_list(reader, term, "heading_control.steer.joints");
+    const toml::node* gain = term.get("gain_deg_per_deg");
+    if (gain == nullptr) reader.fail(&term, "heading_control.steer.gain_deg_per_deg", "missing");
+    out.gain_deg_per_deg = read_family_value(reader, *gain, "heading_control.steer.gain_deg_per_deg", genes);
+    if (const toml::node* feedforward = term.get("feedforward_deg_per_deg_s")) {
+      out.feedforward_deg_per_deg_s = read_family_value(reader, *feedforward, "heading_control.steer.feedforward_deg_per_deg_s", genes);
+    }
+    control.steer.push_back(std::move(out));
+  }
+  return control;
+}
+
 GaitFamily read_family(const Reader& reader, const toml::table& root) {
   // [speed], [range] and [family].repair are the optimiser's; they are checked by ga/.
   GaitFamily family;
@@ -111,7 +152,8 @@ GaitFamily read_family(const Reader& reader, const toml::table& root) {
   if (family.kind == FamilyKind::keyframes) {
     reader.only_keys(root, "", {"family", "genes", "keyframe"});
   } else {
-    reader.only_keys(root, "", {"family", "genes", "motion", "mirror", "gyro_feedback", "phase_reset", "speed", "range"});
+    reader.only_keys(root, "", {"family", "genes", "motion", "mirror", "gyro_feedback", "phase_reset", "heading_control",
+                                "speed", "range"});
   }
   const toml::node* genes = root.get("genes");
   if (genes == nullptr) reader.fail(&root, "genes", "missing table [genes]");
@@ -132,6 +174,9 @@ GaitFamily read_family(const Reader& reader, const toml::table& root) {
     family.gyro_feedback = read_gyro_feedback(reader, *feedback, family.genes);
   }
   if (const toml::node* reset = root.get("phase_reset")) family.phase_reset = read_phase_reset(reader, *reset, family.genes);
+  if (const toml::node* heading = root.get("heading_control")) {
+    family.heading_control = read_heading_control(reader, *heading, family.genes);
+  }
   return family;
 }
 
@@ -249,6 +294,20 @@ std::optional<PhaseReset> decode_phase_reset(const GaitFamily& family, std::span
                          value_of(family.phase_reset->right_shift_periods, genes)};
   if (reset.gain == 0.0) return std::nullopt;
   return reset;
+}
+
+HeadingControlSettings decode_heading_control(const GaitFamily& family, std::span<const double> genes) {
+  HeadingControlSettings settings;
+  if (!family.heading_control) return settings;
+  settings.error_limit_deg = std::max(0.0, value_of(family.heading_control->error_limit_deg, genes));
+  settings.average_window_s = std::max(0.0, value_of(family.heading_control->average_periods, genes)) * value_of(family.period_s, genes);
+  for (const FamilyHeadingSteer& steer : family.heading_control->steer) {
+    const double gain = value_of(steer.gain_deg_per_deg, genes);
+    const double feedforward = value_of(steer.feedforward_deg_per_deg_s, genes);
+    if (gain == 0.0 && feedforward == 0.0) continue;
+    for (const nao::JointId joint : steer.joints) settings.terms.push_back({joint, gain, feedforward});
+  }
+  return settings;
 }
 
 }  // namespace gaitforge::agent

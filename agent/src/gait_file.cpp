@@ -32,13 +32,14 @@ std::vector<double> read_genes(const Reader& reader, const toml::table& genes, c
 }
 
 TrialSettings read_trial(const Reader& reader, const toml::table& table) {
-  reader.only_keys(table, "trial", {"length_s", "ramp_s", "start", "ball", "fall_penalty", "seed"});
+  reader.only_keys(table, "trial", {"length_s", "ramp_s", "start", "ball", "commanded_yaw_rate_deg_s", "fall_penalty", "seed"});
   TrialSettings trial;
   trial.length_s = reader.number_in(table, "trial", "length_s", trial.length_s);
   if (trial.length_s <= 0.0) reader.fail(table.get("length_s"), "trial.length_s", "must be > 0 s");
   trial.ramp_s = reader.number_in(table, "trial", "ramp_s", trial.ramp_s);
   if (trial.ramp_s < 0.0) reader.fail(table.get("ramp_s"), "trial.ramp_s", "must be >= 0 s");
   trial.fall_penalty = reader.number_in(table, "trial", "fall_penalty", trial.fall_penalty);
+  trial.commanded_yaw_rate_deg_s = reader.number_in(table, "trial", "commanded_yaw_rate_deg_s", trial.commanded_yaw_rate_deg_s);
   if (const toml::node* start = table.get("start")) {
     const toml::array& xyz = reader.array_of(*start, "trial.start", 3);
     trial.start_x_m = reader.number(xyz[0], "trial.start");
@@ -157,13 +158,14 @@ GaitFile read_file(const Reader& reader, const toml::table& root, const std::fil
       file.gait = std::move(*decoded);
       file.feedback = decode_feedback(family, values);
       file.phase_reset = decode_phase_reset(family, values);
+      file.heading = decode_heading_control(family, values);
     }
   } else if (keyframes != nullptr) {
-    GaitFamily family{"keyframe", FamilyKind::keyframes, {}, {}, {}, {}, {}, {}, read_keyframes(reader, *keyframes, {})};
+    GaitFamily family{"keyframe", FamilyKind::keyframes, {}, {}, {}, {}, {}, {}, read_keyframes(reader, *keyframes, {}), {}};
     file.motion = *decode_keyframes(family, {});
   } else {
     const MotionTemplate motion = read_motion_template(reader, reader.table_of(*gait, "gait"), "gait", {});
-    file.gait = *decode(GaitFamily{"gait", FamilyKind::periodic, {}, motion.period_s, motion.joints, {}, {}, {}, {}}, {});
+    file.gait = *decode(GaitFamily{"gait", FamilyKind::periodic, {}, motion.period_s, motion.joints, {}, {}, {}, {}, {}}, {});
   }
   if (const toml::node* trial = root.get("trial")) file.trial = read_trial(reader, reader.table_of(*trial, "trial"));
   if (const toml::node* control = root.get("control")) {

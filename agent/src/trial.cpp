@@ -58,7 +58,8 @@ std::string_view to_string(Phase phase) {
 Trial::Trial(AgentConfig config)
     : config_(std::move(config)),
       controller_(config_.robot_type, config_.gait.control),
-      tracker_(config_.robot_type) {}
+      tracker_(config_.robot_type),
+      heading_(config_.gait.heading) {}
 
 std::string Trial::opening_frame() const {
   protocol::SceneCommand scene{"rsg/agent/nao/nao.rsg", std::nullopt};
@@ -221,6 +222,8 @@ Status Trial::advance(CycleOutput& out) {
                                                      config_.gait.gait.period_s);
         }
       }
+      heading_.update(gyro_deg_s_.z(), now_s_ - heading_updated_at_s_);
+      heading_updated_at_s_ = now_s_;
       oscillation_.add_deg_s(gyro_deg_s_);
       if (path_ && truth_.robot) path_->add(truth_.robot->torso_m, heading_deg(truth_.robot->torso_rotation));
       const std::optional<double> length =
@@ -245,6 +248,9 @@ void Trial::start_gait(CycleOutput& out) {
   phase_ = Phase::gait;
   phase_started_at_ = percepts_;
   gait_time_s_ = 0.0;
+  heading_.reset();
+  heading_.command_yaw_rate_deg_s(config_.gait.trial.commanded_yaw_rate_deg_s);
+  heading_updated_at_s_ = now_s_;
   if (truth_.robot) {
     gait_start_torso_m_ = truth_.robot->torso_m;
     path_.emplace(truth_.robot->torso_m, heading_deg(truth_.robot->torso_rotation));
@@ -320,6 +326,8 @@ void Trial::compose(CycleOutput& out) {
       // The latest rates shift both targets alike: the trajectory's feed-forward stays, the P term follows.
       add_gyro_feedback(config_.gait.feedback, gyro_deg_s_, target_deg_);
       add_gyro_feedback(config_.gait.feedback, gyro_deg_s_, after);
+      heading_.add_steering(target_deg_);
+      heading_.add_steering(after);
     }
     controller_.command(measured_deg_, target_deg_, after, velocity_rad_s_);
     for (int i = 0; i < nao::kJointCount; ++i) target_deg_[i] = controller_.limited_target_deg(static_cast<nao::JointId>(i), target_deg_[i]);

@@ -137,8 +137,8 @@ Expected<Family> read_family(const toml::table& root, std::string_view source) {
   if (!bounds) return bounds.error();
   family.genes = std::move(*bounds);
   const FamilyReader reader(source, family.genes);
-  // [motion], [[mirror]], [[gyro_feedback]], [phase_reset] and [[keyframe]] are the agent's; it checks them when it reads the family.
-  if (Status s = reader.only(root, "", {"family", "genes", "motion", "mirror", "gyro_feedback", "phase_reset", "keyframe", "speed", "range"}); !s) return s.error();
+  // [motion], [[mirror]], [[gyro_feedback]], [phase_reset], [heading_control] and [[keyframe]] are the agent's; it checks them when it reads the family.
+  if (Status s = reader.only(root, "", {"family", "genes", "motion", "mirror", "gyro_feedback", "phase_reset", "heading_control", "keyframe", "speed", "range"}); !s) return s.error();
   if (Status s = reader.only(*about, "family", {"name", "kind", "repair"}); !s) return s.error();
   family.name = about->get("name") ? about->get("name")->value_or(std::string{}) : std::string{};
   if (family.name.empty()) return reader.at(*about, "family.name", "expected a name");

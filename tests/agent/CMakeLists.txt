@@ -6,6 +6,8 @@ gaitforge_add_test(agent_tests
     walk_path_test.cpp
     stability_test.cpp
     gyro_feedback_test.cpp
+    heading_control_test.cpp
+    synthetic_walk.cpp
     turn_family_test.cpp
     motion_plan_test.cpp
     motion_player_test.cpp

@@ -1,6 +1,9 @@
 // The agent against the real gaitforge-server in sync mode (skipped until both programs are
 // built into GAITFORGE_BIN_DIR).
+#include <array>
+#include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -64,6 +67,33 @@ class AgentEndToEnd : public ::testing::Test {
   }
 
   toml::table fitness() const { return toml::parse_file((dir_ / "fitness.toml").string()); }
+
+  // A fresh server, so that the next trial starts as the first did.
+  void restart_server() {
+    server_.stop();
+    SetUp();
+  }
+
+  // paper-19-sym-straight.toml's genes in `family` (plus `extra_genes` lines), its trial for
+  // `length_s` from its start moved by (dx, dy, dyaw) and commanding `yaw_rate_deg_s`; the
+  // fitness file's text.
+  std::string run_straight_gait(const std::string& family, const std::string& extra_genes, double length_s,
+                                std::array<double, 3> moved = {}, double yaw_rate_deg_s = 0.0) {
+    std::string gait = slurp(kGaits / "paper-19-sym-straight.toml");
+    auto replace = [&](const std::string& from, const std::string& to) {
+      const std::size_t at = gait.find(from);
+      EXPECT_NE(at, std::string::npos) << from;
+      if (at != std::string::npos) gait.replace(at, from.size(), to);
+    };
+    replace("\"../families/paper-19-sym.toml\"", fmt::format("\"{}\"", (kGaits.parent_path() / "families" / family).string()));
+    replace("[genes]\n", "[genes]\n" + extra_genes);
+    replace("length_s = 20.0", fmt::format("length_s = {}\ncommanded_yaw_rate_deg_s = {}", length_s, yaw_rate_deg_s));
+    replace("start = [-14.0, 0.0, 0.0]", fmt::format("start = [{}, {}, {}]", -14.0 + moved[0], moved[1], moved[2]));
+    const fs::path params = dir_ / "params.toml";
+    std::ofstream(params) << gait;
+    EXPECT_EQ(run_agent(params), 0) << slurp(dir_ / "agent.err");
+    return slurp(dir_ / "fitness.toml");
+  }
 
   fs::path dir_;
   Child server_;
@@ -195,6 +225,48 @@ TEST_F(AgentEndToEnd, SameSeedSameTrial) {
   SetUp();
   ASSERT_EQ(run_agent(kGaits / "crouch-sway.toml"), 0) << slurp(dir_ / "agent.err");
   EXPECT_EQ(slurp(dir_ / "fitness.toml"), first);
+}
+
+// Heading control (heading_control.hpp) on the straight 19-gene walk: the hip rolls steer by
+// 0.1 deg per degree of heading error.
+const std::string kHipRollSteering =
+    "K_heading_hip_roll = 0.1\nK_heading_lhyp = 0.0\nK_heading_rhyp = 0.0\nP_heading_average = 0.0\n";
+
+TEST_F(AgentEndToEnd, HeadingControlWithAllGainsZeroIsTheOpenLoopTrial) {
+  const std::string open = run_straight_gait("paper-19-sym.toml", "", 5.0);
+  restart_server();
+  const std::string zero = run_straight_gait(
+      "paper-19-sym-heading.toml", "K_heading_hip_roll = 0.0\nK_heading_lhyp = 0.0\nK_heading_rhyp = 0.0\nP_heading_average = 1.0\n",
+      5.0, {}, 5.0);
+  EXPECT_EQ(open, zero);
+}
+
+TEST_F(AgentEndToEnd, ACommandedYawRateTurnsTheWalkTheCommandedWay) {
+  // Over 10 s commanding 5 deg/s either way (without: -0.3 deg/s over 20 s).
+  for (const double rate_deg_s : {5.0, -5.0}) {
+    const toml::table f = toml::parse(run_straight_gait("paper-19-sym-heading.toml", kHipRollSteering, 10.0, {}, rate_deg_s));
+    EXPECT_EQ(f["fell"].value<bool>(), false) << rate_deg_s;
+    EXPECT_GT(*f["turn_rate_deg_s"].value<double>() * rate_deg_s, 0.6 * rate_deg_s * rate_deg_s) << rate_deg_s;
+    EXPECT_GT(*f["forward_speed_m_s"].value<double>(), 0.5) << rate_deg_s;
+    restart_server();
+  }
+}
+
+TEST_F(AgentEndToEnd, FromAPerturbedStartTheHeadingFeedbackEndsStraighter) {
+  // From 0.1 m and 5 deg off its start the open-loop walk turns by about 50 deg in 20 s.
+  const std::array<double, 3> moved = {0.1, 0.1, 5.0};
+  const toml::table open = toml::parse(run_straight_gait("paper-19-sym.toml", "", 20.0, moved));
+  restart_server();
+  const toml::table closed = toml::parse(run_straight_gait("paper-19-sym-heading.toml", kHipRollSteering, 20.0, moved));
+  const double open_deg = *open["heading_drift_deg"].value<double>();
+  const double closed_deg = *closed["heading_drift_deg"].value<double>();
+  std::cout << "final heading drift from (0.1 m, 0.1 m, 5 deg) off: open loop " << open_deg << " deg, with heading control "
+            << closed_deg << " deg\n";
+  EXPECT_GT(std::abs(open_deg), 30.0);
+  EXPECT_LT(std::abs(closed_deg), 15.0);
+  EXPECT_LT(std::abs(*closed["heading_drift_max_deg"].value<double>()), std::abs(*open["heading_drift_max_deg"].value<double>()));
+  EXPECT_EQ(closed["fell"].value<bool>(), false);
+  EXPECT_GT(*closed["forward_speed_m_s"].value<double>(), 0.7);
 }
 
 TEST_F(AgentEndToEnd, ServerGoingAwayIsAnErrorNotAHang) {

@@ -15,7 +15,7 @@
 #include "gaitforge/agent/gait_family.hpp"
 #include "gaitforge/agent/gait_file.hpp"
 #include "gaitforge/agent/phase_reset.hpp"
-#include "gaitforge/agent/trial.hpp"
+#include "synthetic_walk.hpp"
 
 namespace gaitforge::agent {
 namespace {
@@ -108,60 +108,20 @@ TEST(AgentGyroFeedback, RatesMoveTheTargetsByTheGain) {
 
 // walk-2h-best's genes in `family`, with `gains` (K_* = value) added when given.
 GaitFile best_gait_in(const std::string& family, const std::vector<double>& gains) {
-  const toml::table best = toml::parse_file((kConfigs / "gaits" / "walk-2h-best.toml").string());
-  std::string text = fmt::format("family = \"{}\"\n[genes]\n", family);
-  for (const auto& [name, value] : *best["genes"].as_table()) {
-    text += fmt::format("{} = {:.17g}\n", name.str(), *value.value<double>());
-  }
-  for (std::size_t i = 0; i < gains.size(); ++i) text += fmt::format("{} = {:.17g}\n", kGains[i], gains[i]);
-  Expected<GaitFile> file = parse_gait_file(text, "params.toml", kFamilies);
-  EXPECT_TRUE(file.ok()) << file.error().message();
-  return *file;
-}
-
-// The agent's frames for the same synthetic percepts: PlayOn from the start, a swaying gyro, and
-// joint angles that follow the commands.
-std::vector<std::string> commanded(const GaitFile& gait, int cycles) {
-  AgentConfig config;
-  config.gait = gait;
-  config.gait.trial.ramp_s = 0.4;
-  Trial trial(config);
-  std::vector<std::string> frames;
-  JointAngles angles_deg{};
-  for (int k = 0; k < cycles; ++k) {
-    std::string percept = fmt::format("(time (now {:.2f}))(GS (unum 1) (team left) (t 0.00) (pm PlayOn))", 0.02 * k);
-    percept += fmt::format("(GYR (n torso) (rt {:.2f} {:.2f} 0.00))", 60.0 * std::sin(0.3 * k), 25.0 * std::cos(0.2 * k));
-    for (const nao::JointSpec& spec : nao::joints_of_type(0)) {
-      percept += fmt::format("(HJ (n {}) (ax {:.2f}))", spec.perceptor, angles_deg[nao::index(spec.id)]);
-    }
-    // The feet take turns, each down for 9 of every 15 cycles: touch-downs every 7-8 cycles.
-    if (k % 15 < 9) percept += "(FRP (n lf) (c 0.00 0.01 -0.01) (f 0.00 0.00 30.00))";
-    if ((k + 7) % 15 < 9) percept += "(FRP (n rf) (c 0.00 0.01 -0.01) (f 0.00 0.00 30.00))";
-    Expected<CycleOutput> out = trial.on_percept(percept);
-    EXPECT_TRUE(out.ok()) << out.error().message();
-    frames.push_back(out->agent_frame);
-    // The joints move by the commanded speed over a cycle.
-    for (const nao::JointSpec& spec : nao::joints_of_type(0)) {
-      const std::string key = fmt::format("({} ", spec.effector);
-      const std::size_t at = out->agent_frame.find(key);
-      if (at != std::string::npos) angles_deg[nao::index(spec.id)] += std::stod(out->agent_frame.substr(at + key.size())) * 0.02 * 180.0 / std::numbers::pi;
-    }
-  }
-  EXPECT_EQ(trial.phase(), Phase::gait);
-  return frames;
+  return shipped_genes_in("walk-2h-best.toml", family, kGains, gains);
 }
 
 TEST(AgentGyroFeedback, AllGainsZeroCommandsTheOpenLoopGaitBitForBit) {
   const int cycles = 120;  // 20 of ramp, 100 of gait
-  const std::vector<std::string> open = commanded(best_gait_in("walk-2h.toml", {}), cycles);
+  const std::vector<std::string> open = commanded_frames(best_gait_in("walk-2h.toml", {}), cycles);
   const std::vector<std::string> zero =
-      commanded(best_gait_in("walk-2h-feedback.toml", {0.0, 0.0, 0.0, 0.0, 0.0, 0.3}), cycles);
+      commanded_frames(best_gait_in("walk-2h-feedback.toml", {0.0, 0.0, 0.0, 0.0, 0.0, 0.3}), cycles);
   ASSERT_EQ(open.size(), zero.size());
   for (int k = 0; k < cycles; ++k) EXPECT_EQ(open[k], zero[k]) << "cycle " << k;
   // A gain changes the gait's commands (and only the gait's).
   for (const std::vector<double>& gains : {std::vector<double>{0.05, 0.0, 0.0, 0.0, 0.0, 0.3},
                                            std::vector<double>{0.0, 0.0, 0.0, 0.0, 0.7, 0.3}}) {
-    const std::vector<std::string> closed = commanded(best_gait_in("walk-2h-feedback.toml", gains), cycles);
+    const std::vector<std::string> closed = commanded_frames(best_gait_in("walk-2h-feedback.toml", gains), cycles);
     int differing = 0;
     for (int k = 0; k < cycles; ++k) {
       if (k < 20) {

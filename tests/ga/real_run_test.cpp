@@ -188,6 +188,16 @@ TEST(ga_real_run, MultiStartTrialScoresTheMeanOverMovedStarts) {
   for (const char* key : {"fell", "forward_speed_m_s", "heading_drift_max_deg", "lateral_deviation_m"}) {
     EXPECT_TRUE(fitness.contains(key)) << key;
   }
+  // --combine worst: the same trials (deterministic), the larger fitness.
+  const ProgramRun worst = run_program({"/usr/bin/python3", source + "/tools/multi_start_trial.py", "--params",
+                                        (dir.path() / "params.toml").string(), "--fitness-out", fitness_file.string(),
+                                        "--trial-program", bin + "/gaitforge-trial", "--combine", "worst", "--start=0,0,0",
+                                        "--start=-0.1,0.1,5"},
+                                       dir.path(), 120);
+  ASSERT_TRUE(worst.exit.success()) << worst.output;
+  const toml::table worst_fitness = toml::parse_file(fitness_file.string());
+  EXPECT_DOUBLE_EQ(worst_fitness["fitness"].value<double>().value(),
+                   std::max(each[0].value<double>().value(), each[1].value<double>().value()));
 }
 
 }  // namespace

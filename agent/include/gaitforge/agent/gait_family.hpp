@@ -17,6 +17,7 @@
 #include "gaitforge/agent/fourier_gait.hpp"
 #include "gaitforge/agent/gyro_feedback.hpp"
 #include "gaitforge/agent/keyframe_motion.hpp"
+#include "gaitforge/agent/heading_control.hpp"
 #include "gaitforge/agent/phase_reset.hpp"
 #include "gaitforge/error/expected.hpp"
 #include "gaitforge/nao/joints.hpp"
@@ -75,6 +76,19 @@ struct FamilyKeyframe {
 
 enum class FamilyKind { periodic, keyframes };
 
+// [heading_control]: the error limit and the [[heading_control.steer]] terms, each over `joints`.
+struct FamilyHeadingSteer {
+  std::vector<nao::JointId> joints;
+  FamilyValue gain_deg_per_deg;
+  FamilyValue feedforward_deg_per_deg_s;
+};
+
+struct FamilyHeadingControl {
+  FamilyValue error_limit_deg{30.0, FamilyValue::kConstant};
+  FamilyValue average_periods{0.0, FamilyValue::kConstant};  // the estimate's averaging window, in gait periods
+  std::vector<FamilyHeadingSteer> steer;
+};
+
 struct GaitFamily {
   std::string name;
   FamilyKind kind = FamilyKind::periodic;
@@ -85,6 +99,7 @@ struct GaitFamily {
   std::vector<FamilyGyroFeedback> gyro_feedback;  // none: an open-loop gait
   std::optional<FamilyPhaseReset> phase_reset;    // none: the gait's clock runs on its own
   std::vector<FamilyKeyframe> keyframes;          // kind keyframes: the motion, in order
+  std::optional<FamilyHeadingControl> heading_control;  // none: no steering
 };
 
 // The paper's 19-gene symmetric walk (A1..A6, phi1..phi6, C1..C6, T): the family of a params
@@ -110,6 +125,10 @@ std::vector<GyroFeedback> decode_feedback(const GaitFamily& family, std::span<co
 // The phase resetting of `genes`; none without [phase_reset] or with a gain of 0 (the gait's
 // clock then runs exactly as without it).
 std::optional<PhaseReset> decode_phase_reset(const GaitFamily& family, std::span<const double> genes);
+
+// The heading control of `genes`: a term per joint of each steer whose gains are not both 0, so
+// all gains 0 is no term (the open-loop gait exactly).
+HeadingControlSettings decode_heading_control(const GaitFamily& family, std::span<const double> genes);
 
 std::size_t gene_index(const GaitFamily& family, std::string_view name);  // genes.size() if absent
 

@@ -14,6 +14,7 @@
 #include "gaitforge/agent/fourier_gait.hpp"
 #include "gaitforge/agent/gyro_feedback.hpp"
 #include "gaitforge/agent/keyframe_motion.hpp"
+#include "gaitforge/agent/heading_control.hpp"
 #include "gaitforge/agent/phase_reset.hpp"
 #include "gaitforge/error/expected.hpp"
 
@@ -28,6 +29,9 @@ struct TrialSettings {
   double start_yaw_deg = 0.0;  // 0 faces global +x, counter-clockwise seen from above
   double ball_x_m = 2.0;
   double ball_y_m = 0.0;
+  // The yaw rate the trial commands from the gait's start (heading_control.hpp; a curve), deg/s,
+  // counter-clockwise positive; 0: straight on. Steers only a gait with heading control.
+  double commanded_yaw_rate_deg_s = 0.0;
   double fall_penalty = 15.0;  // added on a fall: the whole start distance, so a fall never beats standing
   std::uint64_t seed = 0;
 };
@@ -43,6 +47,7 @@ struct GaitFile {
   std::optional<KeyframeMotion> motion;  // a keyframe family's genes or [[keyframe]] tables
   std::vector<GyroFeedback> feedback;  // the family's closed-loop terms; none: open loop
   std::optional<PhaseReset> phase_reset;  // none: the gait's clock runs on its own
+  HeadingControlSettings heading;         // no terms: no steering
   TrialSettings trial;
   ControlSettings control;
   FitnessSettings fitness;

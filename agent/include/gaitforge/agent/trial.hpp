@@ -17,6 +17,7 @@
 #include "gaitforge/agent/agent_program.hpp"
 #include "gaitforge/agent/fitness.hpp"
 #include "gaitforge/agent/gait_file.hpp"
+#include "gaitforge/agent/heading_control.hpp"
 #include "gaitforge/agent/ground_truth_tracker.hpp"
 #include "gaitforge/agent/joint_controller.hpp"
 #include "gaitforge/agent/motion_plan.hpp"
@@ -80,6 +81,11 @@ class Trial : public AgentProgram {
   std::optional<protocol::FieldSide> side() const { return side_; }
   const JointAngles& measured_deg() const { return measured_deg_; }
   const GroundTruth& ground_truth() const { return truth_; }
+  // The gait's steering (heading_control.hpp): reset when the gait starts, to heading 0 and the
+  // commanded yaw rate of [trial]; from then on a behaviour may command a heading or yaw rate
+  // between percepts. Steers only a gait whose family has [heading_control] with non-zero gains.
+  HeadingControl& heading_control() { return heading_; }
+  const HeadingControl& heading_control() const { return heading_; }
 
  private:
   void read_percept();
@@ -123,6 +129,8 @@ class Trial : public AgentProgram {
   std::array<bool, 2> foot_loaded_{};
   std::array<bool, 2> touched_down_{};
   double gait_clock_shift_s_ = 0.0;  // phase resetting's shift of the gait's clock
+  HeadingControl heading_;
+  double heading_updated_at_s_ = 0.0;  // sim time of the heading estimate's last update
 
   GroundTruth truth_;
   std::uint64_t truth_frame_ = 0;  // the monitor frame truth_ was read from (0: none)
