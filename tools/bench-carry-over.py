@@ -2,7 +2,9 @@
 """Carry-over check: runs each walking gait on gaitforge-server (through gaitforge-trial, as
 tools/compare_gaits.py does) and on another SimSpark server started by the command given, and
 prints forward speed, largest heading drift and falls on both, with the speed ratio other/ours.
-Exits 1 if a ratio is below --min-ratio or a run gave no figures.
+Exits 1 if a ratio is below --min-ratio, a run gave no figures, or a gait falls on the other
+server only (its speed there is over the seconds before the fall, so the ratio alone would pass
+a gait that does not keep walking).
 
   /usr/bin/python3 tools/bench-carry-over.py --server-command "rcssserver3d"
 
@@ -109,6 +111,18 @@ def speed_ratio(ours, other):
     return other["forward_speed_m_s"] / ours["forward_speed_m_s"]
 
 
+def shortfall(ours, other, min_ratio):
+    """None if the gait carries over to the other server, else why not."""
+    ratio = speed_ratio(ours, other)
+    if ratio is None:
+        return "not measured"
+    if other["fell"] and not ours["fell"]:
+        return f"fell on the other server only, at {other['fell_at_s']:.1f} s"
+    if ratio < min_ratio:
+        return f"speed ratio {ratio:.3f}"
+    return None
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("gaits", nargs="*", type=Path, help="gait files (default: the shipped walking gaits)")
@@ -142,12 +156,14 @@ def main():
             ours = run_walk_trial(args.trial_program, params, Path(scratch) / f"{i}.ours.toml", args.seed)
             other = run_on_other_server(args, params, Path(scratch) / f"{i}.other.toml")
             ratio = speed_ratio(ours, other)
-            if ratio is None or ratio < args.min_ratio:
-                short.append(str(gait))
+            why = shortfall(ours, other, args.min_ratio)
+            if why:
+                short.append(f"{gait} ({why})")
             shown = "n/a" if ratio is None else f"{ratio:.3f}"
             print("| " + " | ".join([str(gait), *cells(ours), *cells(other), shown]) + " |", flush=True)
     if short:
-        print(f"\nbelow {args.min_ratio:g} or not measured: {', '.join(short)}")
+        print(f"\nnot carried over (speed ratio below {args.min_ratio:g}, not measured, or a fall on the other "
+              f"server only): {', '.join(short)}")
         sys.exit(1)
 
 

@@ -72,3 +72,7 @@ if(TARGET gaitforge-server AND TARGET gaitforge-agent)
                    $<TARGET_FILE:gaitforge-trial> $<TARGET_FILE:gaitforge-agent> $<TARGET_FILE:gaitforge-server>)
   set_tests_properties(ga.BenchCarryOverMatchesItself PROPERTIES TIMEOUT 120)
 endif()
+
+# Its verdict per gait: a fall on the other server only fails the gait, whatever the speed ratio.
+add_test(NAME ga.BenchCarryOverFallOnOtherOnly
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_carry_over_verdict_test.py ${CMAKE_SOURCE_DIR})
