@@ -45,6 +45,15 @@ std::variant<Settings, EarlyExit> parse_command_line(int argc, const char* const
                  "record the monitor stream to FILE as rcssserver3d's logger does (a line every 0.2 s)");
   app.add_flag("--monitor-log-every-frame", settings.monitor_log.every_frame,
                "log every monitor frame (0.04 s) instead of every 0.2 s");
+  auto* kept_flag = app.add_flag(
+      "--trials-on-stdin", settings.kept.trials_on_stdin,
+      "kept for many trials (gaitforge-trial): each line 'trial <n> <seed>' on stdin drops every client and "
+      "starts a fresh match with that seed, answered by 'ready <n>' on stdout");
+  app.add_option("--idle-exit", settings.kept.idle_exit_s,
+                 "with --trials-on-stdin: exit after SECONDS with no line on stdin and no agent")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  kept_flag->excludes("--monitor-log");
   app.add_flag("--quiet", settings.log.quiet, "log warnings and errors only (the default with --sync)");
   bool verbose = false;
   app.add_flag("--verbose", verbose, "log every event, also with --sync");

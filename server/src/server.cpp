@@ -1,6 +1,7 @@
 #include "gaitforge/server/server.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <optional>
 
@@ -59,7 +60,7 @@ struct Server::Impl {
     WarnedKinds warned{};  // ignored trainer commands already logged for it
   };
 
-  explicit Impl(const Settings& s) : settings(s), match(s) {}
+  explicit Impl(const Settings& s) : settings(s), match(std::make_unique<Match>(s)) {}
 
   void accept_agents();
   void accept_monitors();
@@ -78,13 +79,16 @@ struct Server::Impl {
   void send_monitor_frame(MonitorClient& monitor, const std::string& frame);
   void write_monitor_log();
   void cycle();
+  void start_pending_trial();
   int run(bool handle_signals);
 
   Settings settings;
   asio::io_context io{1};
   tcp::acceptor agent_acceptor{io};
   tcp::acceptor monitor_acceptor{io};
-  Match match;
+  std::unique_ptr<Match> match;
+  // Asked for by new_trial(): the seed and what to call once the fresh match is in place.
+  std::optional<std::pair<std::uint64_t, std::function<void()>>> pending_trial;
   std::unique_ptr<MonitorLogWriter> monitor_log;  // null: no --monitor-log
   bool monitor_log_failed = false;
   std::map<AgentId, AgentClient> agents;
@@ -107,7 +111,7 @@ void Server::Impl::accept_agents() {
     if (agents.size() >= kMaxClientsPerPort) {
       spdlog::warn("agent port: connection refused, {} clients already", agents.size());
     } else {
-      const AgentId id = match.connect_agent();
+      const AgentId id = match->connect_agent();
       std::string label = peer_label("agent", id, socket);
       auto connection =
           std::make_shared<Connection>(std::move(socket), std::move(label), settings.network,
@@ -151,14 +155,14 @@ void Server::Impl::drain_agent(AgentClient& client) {
     // In sync mode the frames after the one carrying (syn) belong to the next cycle.
     if (settings.timing.sync && client.awaiting_syn && client.synced) return;
     const std::string frame = client.connection->take_frame();
-    if (match.agent_frame(client.id, frame).syn) client.synced = true;
+    if (match->agent_frame(client.id, frame).syn) client.synced = true;
   }
 }
 
 void Server::Impl::drain_monitors(bool read_now) {
   for (auto& monitor : monitors) {
     if (read_now) monitor.connection->read_available();
-    while (monitor.connection->has_frame()) match.trainer_frame(monitor.connection->take_frame(), &monitor.warned);
+    while (monitor.connection->has_frame()) match->trainer_frame(monitor.connection->take_frame(), &monitor.warned);
   }
 }
 
@@ -170,14 +174,14 @@ void Server::Impl::send_monitor_frame(MonitorClient& monitor, const std::string&
 }
 
 void Server::Impl::broadcast_full_frame() {
-  const std::string frame = match.full_monitor_frame();
+  const std::string frame = match->full_monitor_frame();
   for (auto& monitor : monitors) send_monitor_frame(monitor, frame);
 }
 
 void Server::Impl::remove_closed() {
   for (auto it = agents.begin(); it != agents.end();) {
     if (!it->second.connection->open()) {
-      match.disconnect_agent(it->first);
+      match->disconnect_agent(it->first);
       it = agents.erase(it);
       --stats.agent_connections;
     } else {
@@ -204,10 +208,29 @@ void Server::Impl::service() {
     for (auto& [id, client] : agents) client.connection->check_timeouts(now);
     for (auto& monitor : monitors) monitor.connection->check_timeouts(now);
   }
-  if (match.kill_requested()) stopping = true;
+  if (match->kill_requested()) stopping = true;
   const auto before = agents.size() + monitors.size();
   remove_closed();
   stats.dropped_clients += static_cast<std::int64_t>(before - agents.size() - monitors.size());
+  if (pending_trial) start_pending_trial();
+}
+
+void Server::Impl::start_pending_trial() {
+  // Every client of the last trial goes, and everything a trial can change lives in the match
+  // (world, game, roster, counters, random draws), so a new one is the state of a fresh server.
+  for (auto& [id, client] : agents) client.connection->close("a new trial starts", true);
+  for (auto& monitor : monitors) monitor.connection->close("a new trial starts", true);
+  for (auto& connection : new_monitors) connection->close("a new trial starts", true);
+  stats.agent_connections -= static_cast<int>(agents.size());
+  stats.monitor_connections -= static_cast<int>(monitors.size() + new_monitors.size());
+  agents.clear();
+  monitors.clear();
+  new_monitors.clear();
+  auto [seed, ready] = std::move(*pending_trial);
+  pending_trial.reset();
+  settings.seed = seed;
+  match = std::make_unique<Match>(settings);
+  ready();
 }
 
 void Server::Impl::run_one_until(Clock::time_point deadline) {
@@ -225,7 +248,7 @@ void Server::Impl::wait_until(Clock::time_point deadline) {
 }
 
 bool Server::Impl::awaited(const AgentClient& client) const {
-  return client.awaiting_syn && !client.synced && client.connection->open() && match.has_body(client.id);
+  return client.awaiting_syn && !client.synced && client.connection->open() && match->has_body(client.id);
 }
 
 bool Server::Impl::barrier_reached() const {
@@ -256,7 +279,7 @@ void Server::Impl::wait_for_barrier() {
 
 void Server::Impl::send_percepts() {
   for (auto& [id, client] : agents) {
-    const std::string* percept = match.percept(id);
+    const std::string* percept = match->percept(id);
     if (percept == nullptr || !client.connection->open()) continue;
     client.connection->send(*percept);
     client.awaiting_syn = true;
@@ -269,14 +292,14 @@ void Server::Impl::send_monitor_frames() {
   if (monitors.empty()) return;
   // A monitor that skipped frames asks for a full one once it has taken all it was sent: one
   // that never reads costs the others nothing.
-  const bool full = match.needs_full_frame() || std::any_of(monitors.begin(), monitors.end(), [](const MonitorClient& m) {
+  const bool full = match->needs_full_frame() || std::any_of(monitors.begin(), monitors.end(), [](const MonitorClient& m) {
                       return m.needs_full && m.connection->queued_send_bytes() == 0;
                     });
   if (full) {
     broadcast_full_frame();
     return;
   }
-  const std::string frame = match.delta_monitor_frame();
+  const std::string frame = match->delta_monitor_frame();
   for (auto& monitor : monitors) {
     if (monitor.needs_full) {
       ++stats.monitor_frames_skipped;  // a delta would not fit its tree
@@ -287,11 +310,11 @@ void Server::Impl::send_monitor_frames() {
 }
 
 void Server::Impl::write_monitor_log() {
-  if (!monitor_log || monitor_log_failed || !monitor_log->due(match.cycle())) return;
-  const bool full = match.needs_full_frame(MonitorChannel::log) || monitor_log->full_due(match.time_s());
+  if (!monitor_log || monitor_log_failed || !monitor_log->due(match->cycle())) return;
+  const bool full = match->needs_full_frame(MonitorChannel::log) || monitor_log->full_due(match->time_s());
   const std::string frame =
-      full ? match.full_monitor_frame(MonitorChannel::log) : match.delta_monitor_frame(MonitorChannel::log);
-  if (!monitor_log->write(frame, full, match.time_s())) {
+      full ? match->full_monitor_frame(MonitorChannel::log) : match->delta_monitor_frame(MonitorChannel::log);
+  if (!monitor_log->write(frame, full, match->time_s())) {
     spdlog::error("--monitor-log {}: write failed, no more lines are logged", settings.monitor_log.path);
     monitor_log_failed = true;
   }
@@ -299,13 +322,13 @@ void Server::Impl::write_monitor_log() {
 
 void Server::Impl::cycle() {
   send_percepts();
-  match.step();
+  match->step();
   ++stats.cycles;
   write_monitor_log();
-  if (match.cycle() % std::max(1, settings.timing.monitor_interval_cycles) == 0) send_monitor_frames();
-  if (match.kill_requested()) stopping = true;
-  if (settings.timing.max_time_s > 0 && match.time_s() >= settings.timing.max_time_s - 1e-9) {
-    spdlog::info("simulated time {:.2f} s reached --max-time", match.time_s());
+  if (match->cycle() % std::max(1, settings.timing.monitor_interval_cycles) == 0) send_monitor_frames();
+  if (match->kill_requested()) stopping = true;
+  if (settings.timing.max_time_s > 0 && match->time_s() >= settings.timing.max_time_s - 1e-9) {
+    spdlog::info("simulated time {:.2f} s reached --max-time", match->time_s());
     stopping = true;
   }
 }
@@ -328,7 +351,7 @@ int Server::Impl::run(bool handle_signals) {
     if (settings.timing.sync) {
       wait_for_barrier();
       if (stopping) break;
-      if (!match.has_work()) {
+      if (!match->has_work()) {
         // No cycle before the first scene, and none while no agent has a body.
         run_one_until(Clock::now() + kTick);
         continue;
@@ -385,6 +408,11 @@ std::uint16_t Server::monitor_port() const { return impl_->monitor_acceptor.loca
 int Server::run(bool handle_signals) { return impl_->run(handle_signals); }
 void Server::stop() {
   asio::post(impl_->io, [impl = impl_.get()] { impl->stopping = true; });
+}
+void Server::new_trial(std::uint64_t seed, std::function<void()> ready) {
+  asio::post(impl_->io, [impl = impl_.get(), seed, ready = std::move(ready)]() mutable {
+    impl->pending_trial.emplace(seed, std::move(ready));
+  });
 }
 const ServerStats& Server::stats() const { return impl_->stats; }
 

@@ -1,6 +1,7 @@
 // Agent-sync mode is deterministic by contract: the same seed and the same agent give the same
 // bytes, trainer commands included, and the same bytes as the commit that set the fixed hashes.
 #include <cmath>
+#include <future>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -16,14 +17,11 @@ struct TrialBytes {
   std::vector<std::string> monitor_frames;
 };
 
-// One scripted trial: handshake, beam, then at percept 10 the trainer places robot and ball and
-// starts play (written before that cycle's syn), then a periodic leg motion. Returns every
-// percept and monitor frame received; the monitor is read on its own thread all along, so its
-// frames never wait in a full socket buffer.
-TrialBytes run_trial(std::uint64_t seed) {
-  Settings settings = test_settings();
-  settings.seed = seed;
-  RunningServer server(settings);
+// One scripted trial on `server`: handshake, beam, then at percept 10 the trainer places robot
+// and ball and starts play (written before that cycle's syn), then a periodic leg motion, for
+// `cycles` cycles. Returns every percept and monitor frame received; the monitor is read on its
+// own thread all along, so its frames never wait in a full socket buffer.
+TrialBytes run_trial_on(RunningServer& server, int cycles = 120) {
   TrialBytes trial;
   // The monitor's first full frame comes before the agent connects, so both runs see one order.
   TcpClient monitor(server.monitor_port());
@@ -41,11 +39,11 @@ TrialBytes run_trial(std::uint64_t seed) {
   });
   TcpClient agent(server.agent_port());
   agent.send_frame("(scene rsg/agent/nao/nao_hetero.rsg 0)(syn)");
-  for (int i = 0; i <= 120; ++i) {
+  for (int i = 0; i <= cycles; ++i) {
     auto percept = agent.receive();
     if (!percept) break;
     trial.percepts.push_back(*percept);
-    if (i == 120) break;  // the last cycle's percept and monitor frame are out: no further step
+    if (i == cycles) break;  // the last cycle's percept and monitor frame are out: no further step
     std::string reply;
     if (i == 0) reply = "(init (unum 1)(teamname det))";
     if (i == 1) reply = "(beam -3 0 0)";
@@ -60,6 +58,20 @@ TrialBytes run_trial(std::uint64_t seed) {
   agent_done = true;
   monitor_reader.join();
   return trial;
+}
+
+TrialBytes run_trial(std::uint64_t seed) {
+  Settings settings = test_settings();
+  settings.seed = seed;
+  RunningServer server(settings);
+  return run_trial_on(server);
+}
+
+// What gaitforge-trial asks of a kept server: a fresh match with `seed`, waited for.
+void start_new_trial(RunningServer& server, std::uint64_t seed) {
+  std::promise<void> ready;
+  server.server().new_trial(seed, [&ready] { ready.set_value(); });
+  ASSERT_EQ(ready.get_future().wait_for(5s), std::future_status::ready);
 }
 
 std::uint64_t hash_of(const std::vector<std::string>& frames) {
@@ -112,6 +124,38 @@ TEST(ServerDeterminism, TheTrialHashesToTheFixedValues) {
                                     << gaitforge::testing::hash_literal(percepts);
   EXPECT_EQ(monitor, kMonitorHash) << "the monitor stream changed (" << trial.monitor_frames.size()
                                    << " frames): its hash is now " << gaitforge::testing::hash_literal(monitor);
+}
+
+// A kept server's next trial is a fresh server's, byte for byte: after a trial with another
+// seed, one cut off with its agent and monitor still connected, and one run to its end.
+TEST(ServerDeterminism, ANewTrialOnAKeptServerGivesAFreshServersBytes) {
+  Settings settings = test_settings();
+  settings.seed = 8;
+  RunningServer server(settings);
+  const auto other = run_trial_on(server);
+  ASSERT_EQ(other.percepts.size(), 121u);
+  start_new_trial(server, 7);
+  {
+    // Left connected: the next new_trial drops them.
+    TcpClient monitor(server.monitor_port());
+    ASSERT_TRUE(monitor.receive());
+    TcpClient agent(server.agent_port());
+    agent.send_frame("(scene rsg/agent/nao/nao_hetero.rsg 0)(syn)");
+    ASSERT_TRUE(agent.receive());
+    agent.send_frame("(init (unum 1)(teamname det))(syn)");
+    ASSERT_TRUE(agent.receive());
+    agent.send_frame("(beam -3 0 0)(lle3 3)(syn)");
+    ASSERT_TRUE(agent.receive());
+    start_new_trial(server, 7);
+  }
+  for (int round = 0; round < 2; ++round) {
+    if (round > 0) start_new_trial(server, 7);
+    const auto trial = run_trial_on(server);
+    ASSERT_EQ(trial.percepts.size(), 121u);
+    EXPECT_EQ(hash_of(trial.percepts), kPerceptHash) << "round " << round;
+    EXPECT_EQ(hash_of(trial.monitor_frames), kMonitorHash) << "round " << round << ", " << trial.monitor_frames.size()
+                                                           << " frames";
+  }
 }
 
 }  // namespace

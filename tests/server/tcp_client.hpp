@@ -46,6 +46,7 @@ class RunningServer {
   std::uint16_t agent_port() const { return agent_port_; }
   std::uint16_t monitor_port() const { return monitor_port_; }
   const ServerStats& stats() const { return server_->stats(); }
+  Server& server() { return *server_; }
   // Waits until `stats().cycles` reaches `cycles` (false on timeout).
   bool wait_cycles(std::int64_t cycles, std::chrono::milliseconds timeout = 5s) const;
 

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -45,6 +46,11 @@ class Server {
   // Accepts clients and runs cycles until stop(), (killsim), --max-time, or, with
   // `handle_signals`, SIGINT/SIGTERM. Returns the exit code.
   int run(bool handle_signals);
+
+  // Drops every client and replaces the match by a fresh one with `seed` (world, game, roster,
+  // counters and random draws as a server just started; the ports stay), then calls `ready` on
+  // the server's thread. The next trial's bytes are those of a fresh server. Any thread.
+  void new_trial(std::uint64_t seed, std::function<void()> ready);
 
   // Ends run() soon; callable from any thread.
   void stop();

@@ -121,6 +121,12 @@ struct MonitorLogSettings {
   double full_interval_s = 3.0;
 };
 
+// --trials-on-stdin: a server that gaitforge-trial keeps for many trials, one after another.
+struct KeptSettings {
+  bool trials_on_stdin = false;
+  double idle_exit_s = 60.0;  // exit after this long with no line on stdin and no agent
+};
+
 struct Settings {
   NetworkSettings network;
   TimingSettings timing;
@@ -130,6 +136,7 @@ struct Settings {
   RuleSettings rules;
   LogSettings log;
   MonitorLogSettings monitor_log;
+  KeptSettings kept;
   std::uint64_t seed = 0;
 };
 
