@@ -9,6 +9,7 @@ add_library(gaitforge_ga
   src/family.cpp
   src/fitness_file.cpp
   src/journal.cpp
+  src/kept_server.cpp
   src/local_executor.cpp
   src/number_text.cpp
   src/operators.cpp

@@ -1,5 +1,6 @@
 // gaitforge-trial: one evaluation as one command (ARCHITECTURE.md "One evaluation is one command").
 #include <cstdio>
+#include <cstdlib>
 
 #include <CLI/CLI.hpp>
 
@@ -24,6 +25,13 @@ int main(int argc, char** argv) {
   app.add_option("--seed", request.seed, "simulator seed");
   app.add_option("--server", server, "server program (default: gaitforge-server beside this program)");
   app.add_option("--agent", agent, "agent program (default: gaitforge-agent beside this program)");
+  // The local executor names each of its workers in the environment: one kept server each.
+  if (const char* worker = std::getenv("GAITFORGE_WORKER"); worker != nullptr) request.worker_key = worker;
+  app.add_option("--worker", request.worker_key,
+                 "run on this worker's kept server, reset to a fresh server's state for the trial "
+                 "(default: $GAITFORGE_WORKER; none: a server of its own)");
+  bool fresh_server = false;
+  app.add_flag("--fresh-server", fresh_server, "a server of its own for this trial, whatever the worker");
   app.add_option("--timeout", request.timeout_s, "seconds the agent may take")->check(CLI::PositiveNumber);
   app.add_option("--startup-timeout", request.startup_timeout_s, "seconds until the server prints its ports")
       ->check(CLI::PositiveNumber);
@@ -34,6 +42,7 @@ int main(int argc, char** argv) {
   request.trace_out = trace;
   request.monitor_log = monitor_log;
   if (!server.empty()) request.server = server;
+  if (fresh_server) request.worker_key.clear();
   if (!agent.empty()) request.agent = agent;
 
   install_stop_handlers();

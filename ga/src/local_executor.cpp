@@ -1,5 +1,8 @@
 #include "gaitforge/ga/local_executor.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <deque>
 #include <fstream>
@@ -25,6 +28,7 @@ using Clock = std::chrono::steady_clock;
 struct Running {
   std::size_t task;
   int attempt;
+  std::size_t worker;  // which of the `workers` slots runs it
   ChildProcess process;
   Clock::time_point deadline;
 };
@@ -59,6 +63,9 @@ bool LocalExecutor::run(std::span<const EvaluationTask> tasks, const DoneFn& don
   std::vector<Running> running;
   const auto timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(settings_.timeout_s));
   const int max_attempts = 1 + settings_.retries;
+  // Each slot is a worker with a name of its own, unique on the machine (an evaluation may keep
+  // state per worker, as gaitforge-trial keeps a server).
+  std::vector<bool> worker_busy(settings_.workers, false);
 
   // A failed attempt is retried first, before new tasks, with the same command and seed.
   const auto finish_attempt = [&](std::size_t task, int attempt, const Expected<double>& result) {
@@ -87,11 +94,15 @@ bool LocalExecutor::run(std::span<const EvaluationTask> tasks, const DoneFn& don
       std::error_code ignored;
       std::filesystem::remove(t.fitness_file, ignored);
       log_line(t.log_file, fmt::format("== attempt {}", attempt));
-      auto child = ChildProcess::spawn({t.argv, t.workdir, t.log_file, false, true});
+      const auto worker = static_cast<std::size_t>(
+          std::find(worker_busy.begin(), worker_busy.end(), false) - worker_busy.begin());
+      auto child = ChildProcess::spawn({t.argv, t.workdir, t.log_file, false, true,
+                                        {fmt::format("GAITFORGE_WORKER={}-{}", ::getpid(), worker)}});
       if (!child) {
         finish_attempt(task, attempt, child.error());
       } else {
-        running.push_back({task, attempt, std::move(*child), Clock::now() + timeout});
+        worker_busy[worker] = true;
+        running.push_back({task, attempt, worker, std::move(*child), Clock::now() + timeout});
       }
       changed = true;
     }
@@ -111,6 +122,7 @@ bool LocalExecutor::run(std::span<const EvaluationTask> tasks, const DoneFn& don
       }
       const std::size_t task = slot.task;
       const int attempt = slot.attempt;
+      worker_busy[slot.worker] = false;
       running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
       finish_attempt(task, attempt, result);
       changed = true;

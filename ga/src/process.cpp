@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -21,8 +22,8 @@ ExitStatus from_wait_status(int status) {
 }
 
 // Runs in the child between fork and exec: only async-signal-safe calls.
-[[noreturn]] void become_child(const SpawnRequest& request, char* const* argv, pid_t parent, int error_pipe,
-                               int stdout_pipe, int output_fd) {
+[[noreturn]] void become_child(const SpawnRequest& request, char* const* argv, char* const* envp, pid_t parent,
+                               int error_pipe, int stdout_pipe, int output_fd) {
   const auto fail = [&](int error) {
     ssize_t ignored = ::write(error_pipe, &error, sizeof error);
     (void)ignored;
@@ -47,7 +48,7 @@ ExitStatus from_wait_status(int status) {
   }
   if (stdout_pipe >= 0) ::dup2(stdout_pipe, STDOUT_FILENO);
   if (!request.cwd.empty() && ::chdir(request.cwd.c_str()) != 0) fail(errno);
-  ::execvp(argv[0], argv);
+  ::execvpe(argv[0], argv, envp);
   fail(errno);
   ::_exit(127);
 }
@@ -66,6 +67,18 @@ Expected<ChildProcess> ChildProcess::spawn(const SpawnRequest& request) {
   std::vector<char*> argv;
   for (std::string& argument : arguments) argv.push_back(argument.data());
   argv.push_back(nullptr);
+  // The parent's environment with the request's entries over it.
+  std::vector<std::string> environment = request.environment;
+  for (char** entry = environ; *entry != nullptr; ++entry) {
+    const std::string_view variable(*entry);
+    const std::string_view name = variable.substr(0, variable.find('=') + 1);
+    const bool replaced = std::any_of(request.environment.begin(), request.environment.end(),
+                                      [&](const std::string& mine) { return mine.starts_with(name); });
+    if (!replaced) environment.emplace_back(variable);
+  }
+  std::vector<char*> envp;
+  for (std::string& variable : environment) envp.push_back(variable.data());
+  envp.push_back(nullptr);
 
   int output_fd = -1;
   if (!request.output_file.empty()) {
@@ -83,7 +96,7 @@ Expected<ChildProcess> ChildProcess::spawn(const SpawnRequest& request) {
 
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
-  if (pid == 0) become_child(request, argv.data(), parent, error_pipe[1], stdout_pipe[1], output_fd);
+  if (pid == 0) become_child(request, argv.data(), envp.data(), parent, error_pipe[1], stdout_pipe[1], output_fd);
 
   ::close(error_pipe[1]);
   if (output_fd >= 0) ::close(output_fd);

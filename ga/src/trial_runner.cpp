@@ -8,10 +8,13 @@
 #include <csignal>
 #include <cstdio>
 #include <regex>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
+#include "gaitforge/ga/kept_server.hpp"
 #include "gaitforge/ga/process.hpp"
 
 namespace gaitforge::ga {
@@ -85,19 +88,18 @@ Expected<Ports> await_ports(ChildProcess& server, double timeout_s, const std::f
   return Ports{std::stoi(match[1]), std::stoi(match[2])};
 }
 
-}  // namespace
+// What the agent runs against: the server's ports and how to see it end.
+struct ServerSide {
+  Ports ports;
+  int exit_fd = -1;                                     // readable once the server ended, or -1
+  std::function<std::optional<std::string>()> ended;    // how it ended, once it has
+  ChildProcess* output = nullptr;                       // a server of ours whose stdout we drain
+};
 
-Status run_trial(const TrialRequest& request, const std::function<bool()>& stop_requested) {
-  std::vector<std::string> server_argv{request.server.string(), "--sync", "--agent-port", "0", "--server-port", "0",
-                                       "--no-referee", "--seed", std::to_string(request.seed), "--quiet"};
-  if (!request.monitor_log.empty()) server_argv.insert(server_argv.end(), {"--monitor-log", request.monitor_log.string()});
-  auto server = ChildProcess::spawn({server_argv, {}, {}, true, false});
-  if (!server) return Error{fmt::format("server: {}", server.error().message())};
-  auto ports = await_ports(*server, request.startup_timeout_s, stop_requested);
-  if (!ports) return ports.error();
-
-  std::vector<std::string> agent_argv{request.agent.string(), "--port", std::to_string(ports->agent),
-                                      "--monitor-port", std::to_string(ports->monitor), "--params", request.params.string(),
+// Runs the agent against `server` until it exits; a failure names what went wrong.
+Status run_agent(const TrialRequest& request, const ServerSide& server, const std::function<bool()>& stop_requested) {
+  std::vector<std::string> agent_argv{request.agent.string(), "--port", std::to_string(server.ports.agent),
+                                      "--monitor-port", std::to_string(server.ports.monitor), "--params", request.params.string(),
                                       "--fitness-out", request.fitness_out.string()};
   if (!request.trace_out.empty()) {
     agent_argv.insert(agent_argv.end(), {"--trace-out", request.trace_out.string()});
@@ -106,18 +108,17 @@ Status run_trial(const TrialRequest& request, const std::function<bool()>& stop_
   auto agent = ChildProcess::spawn({agent_argv, {}, {}, false, false});
   if (!agent) return Error{fmt::format("agent: {}", agent.error().message())};
   const ExitWatch agent_exit(agent->pid());
-  const ExitWatch server_exit(server->pid());
 
   const auto deadline = after(request.timeout_s);
   std::optional<Error> failure;
-  bool server_output_open = true;
+  bool server_output_open = server.output != nullptr;
   for (;;) {
     if (auto exit = agent->poll()) {
       if (!exit->success()) failure = Error{"the agent failed: " + exit->describe()};
       break;
     }
-    if (auto exit = server->poll()) {
-      failure = Error{"the server exited during the trial (" + exit->describe() + ")"};
+    if (auto how = server.ended()) {
+      failure = Error{"the server exited during the trial (" + *how + ")"};
       break;
     }
     if (stop_requested()) {
@@ -128,27 +129,84 @@ Status run_trial(const TrialRequest& request, const std::function<bool()>& stop_
       failure = Error{fmt::format("the trial did not finish within {} s", request.timeout_s)};
       break;
     }
-    // Sleep until the agent ends or the server writes; its stdout is drained so that it never
-    // blocks on a full pipe, and passed on to our stderr. A signal ends the wait early.
-    pollfd watch[2];
+    // Sleep until the agent ends or the server writes or ends; a server of ours has its stdout
+    // drained so that it never blocks on a full pipe, and passed on to our stderr. A signal
+    // ends the wait early.
+    pollfd watch[3];
     nfds_t count = 0;
-    if (server_output_open) watch[count++] = {server->stdout_fd(), POLLIN, 0};
+    if (server_output_open) watch[count++] = {server.output->stdout_fd(), POLLIN, 0};
     if (agent_exit.fd() >= 0) watch[count++] = {agent_exit.fd(), POLLIN, 0};
+    if (server.exit_fd >= 0) watch[count++] = {server.exit_fd, POLLIN, 0};
     ::poll(watch, count, agent_exit.fd() >= 0 ? 50 : 10);
     if (server_output_open && watch[0].revents != 0) {
       std::string output;
-      server_output_open = read_some(server->stdout_fd(), output, 0);
+      server_output_open = read_some(server.output->stdout_fd(), output, 0);
       if (!output.empty()) std::fputs(output.c_str(), stderr);
     }
   }
   agent->kill();
-  // Stopped by PID, never by killsim.
-  stop_child(*server, server_exit, std::chrono::milliseconds(2000));
   if (failure) return *failure;
   if (!std::filesystem::exists(request.fitness_out)) {
     return Error{"the agent exited 0 but left no fitness file " + request.fitness_out.string()};
   }
   return success();
+}
+
+std::vector<std::string> server_argv(const TrialRequest& request) {
+  return {request.server.string(), "--sync", "--agent-port", "0", "--server-port", "0", "--no-referee"};
+}
+
+Status run_on_fresh_server(const TrialRequest& request, const std::function<bool()>& stop_requested) {
+  std::vector<std::string> argv = server_argv(request);
+  argv.insert(argv.end(), {"--seed", std::to_string(request.seed), "--quiet"});
+  if (!request.monitor_log.empty()) argv.insert(argv.end(), {"--monitor-log", request.monitor_log.string()});
+  auto server = ChildProcess::spawn({argv, {}, {}, true, false});
+  if (!server) return Error{fmt::format("server: {}", server.error().message())};
+  auto ports = await_ports(*server, request.startup_timeout_s, stop_requested);
+  if (!ports) return ports.error();
+  const ExitWatch server_exit(server->pid());
+  ChildProcess& child = *server;
+  const ServerSide side{*ports, server_exit.fd(),
+                        [&child]() -> std::optional<std::string> {
+                          if (auto exit = child.poll()) return exit->describe();
+                          return std::nullopt;
+                        },
+                        &child};
+  const Status result = run_agent(request, side, stop_requested);
+  // Stopped by PID, never by killsim.
+  stop_child(*server, server_exit, std::chrono::milliseconds(2000));
+  return result;
+}
+
+}  // namespace
+
+Status run_trial(const TrialRequest& request, const std::function<bool()>& stop_requested) {
+  // A monitor log belongs to one trial's server: such trials get a fresh one.
+  if (request.worker_key.empty() || !request.monitor_log.empty()) return run_on_fresh_server(request, stop_requested);
+  std::vector<std::string> argv = server_argv(request);
+  argv.emplace_back("--quiet");
+  auto kept = KeptServer::claim({request.worker_key, argv, request.seed, request.startup_timeout_s});
+  if (!kept) {
+    std::fprintf(stderr, "gaitforge-trial: no kept server (%s); a fresh one for this trial\n",
+                 std::string(kept.error().message()).c_str());
+    return run_on_fresh_server(request, stop_requested);
+  }
+  const KeptServer& server = *kept;
+  const ServerSide side{{server.agent_port(), server.monitor_port()}, server.exit_fd(),
+                        [&server]() -> std::optional<std::string> {
+                          if (server.ended()) return std::string("the kept server ended");
+                          return std::nullopt;
+                        },
+                        nullptr};
+  const Status result = run_agent(request, side, stop_requested);
+  if (result || stop_requested()) return result;
+  // Whatever broke, the next trial gets a new server, and this one runs again on a fresh one.
+  kept->discard();
+  std::fprintf(stderr, "gaitforge-trial: on the kept server: %s; once more on a fresh server\n",
+               std::string(result.error().message()).c_str());
+  std::error_code ignored;
+  std::filesystem::remove(request.fitness_out, ignored);
+  return run_on_fresh_server(request, stop_requested);
 }
 
 }  // namespace gaitforge::ga

@@ -20,7 +20,7 @@ gaitforge_add_test(ga_tests
 # The programs through the file loop: gaitforge-evolve, gaitforge-trial, the plot script.
 gaitforge_add_test(ga_program_tests
   SOURCES file_loop_test.cpp faults_test.cpp resume_test.cpp trial_test.cpp plot_test.cpp real_run_test.cpp
-          program_copies_test.cpp
+          program_copies_test.cpp kept_server_test.cpp
   LIBS gaitforge_ga ga_test_support
   TIMEOUT 120)
 add_dependencies(ga_program_tests ga_sphere_evaluator gaitforge-evolve gaitforge-trial)

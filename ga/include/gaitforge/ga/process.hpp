@@ -27,6 +27,7 @@ struct SpawnRequest {
   std::filesystem::path output_file;  // empty: inherit stdout and stderr; else both appended to it
   bool capture_stdout = false;        // stdout into a pipe (stdout_fd()), stderr inherited
   bool own_process_group = false;
+  std::vector<std::string> environment{};  // NAME=value entries added to (or replacing) the parent's
 };
 
 class ChildProcess {

@@ -1,5 +1,6 @@
 // One evaluation as one command (gaitforge-trial): a sync-mode server on free ports, the agent
-// against it, the server stopped by PID afterwards.
+// against it, the server stopped by PID afterwards; or, with a worker key, the worker's kept
+// server (kept_server.hpp) reset to a fresh server's state for the trial.
 #pragma once
 
 #include <cstdint>
@@ -16,13 +17,16 @@ struct TrialRequest {
   std::filesystem::path trace_out;  // empty: no trace
   std::filesystem::path monitor_log;  // empty: none; else the server's --monitor-log
   std::uint64_t seed = 1;
+  std::string worker_key;           // empty: a server of its own; else the worker's kept server
   std::filesystem::path server;     // gaitforge-server
   std::filesystem::path agent;      // gaitforge-agent
   double startup_timeout_s = 20;    // until the server prints its ports
   double timeout_s = 300;           // until the agent has finished
 };
 
-// Succeeds when the agent exited 0 and left the fitness file; no child outlives the call.
+// Succeeds when the agent exited 0 and left the fitness file. No child outlives the call but a
+// kept server, which ends itself once idle. A trial that fails on a kept server has that server
+// killed and runs once more on a fresh one.
 Status run_trial(const TrialRequest& request, const std::function<bool()>& stop_requested);
 
 }  // namespace gaitforge::ga
