@@ -25,11 +25,10 @@ int main(int argc, char** argv) {
   app.add_option("--seed", request.seed, "simulator seed");
   app.add_option("--server", server, "server program (default: gaitforge-server beside this program)");
   app.add_option("--agent", agent, "agent program (default: gaitforge-agent beside this program)");
-  // The local executor names each of its workers in the environment: one kept server each.
-  if (const char* worker = std::getenv("GAITFORGE_WORKER"); worker != nullptr) request.worker_key = worker;
-  app.add_option("--worker", request.worker_key,
+  std::string worker;
+  app.add_option("--worker", worker,
                  "run on this worker's kept server, reset to a fresh server's state for the trial "
-                 "(default: $GAITFORGE_WORKER; none: a server of its own)");
+                 "(default: $GAITFORGE_WORKER with the default server; none: a server of its own)");
   bool fresh_server = false;
   app.add_flag("--fresh-server", fresh_server, "a server of its own for this trial, whatever the worker");
   app.add_option("--timeout", request.timeout_s, "seconds the agent may take")->check(CLI::PositiveNumber);
@@ -42,6 +41,11 @@ int main(int argc, char** argv) {
   request.trace_out = trace;
   request.monitor_log = monitor_log;
   if (!server.empty()) request.server = server;
+  // The local executor names each of its workers in the environment: one kept server each, when
+  // the server is ours (another --server need not know --trials-on-stdin).
+  const char* worker_from_environment = std::getenv("GAITFORGE_WORKER");
+  if (!worker.empty()) request.worker_key = worker;
+  else if (server.empty() && worker_from_environment != nullptr) request.worker_key = worker_from_environment;
   if (fresh_server) request.worker_key.clear();
   if (!agent.empty()) request.agent = agent;
 

@@ -61,6 +61,16 @@ TEST_F(ga_trial, MonitorLogIsPassedToTheServer) {
   EXPECT_EQ(args_of("server"), "--sync --agent-port 0 --server-port 0 --no-referee --seed 7 --quiet --monitor-log " + log + "\n");
 }
 
+// A worker named by the local executor keeps only our own server: another --server is started
+// per trial as before, with the same flags.
+TEST_F(ga_trial, AnotherServerIsNotKeptForTheWorker) {
+  ::setenv("GAITFORGE_WORKER", "w-other-server", 1);
+  const ProgramRun run = trial();
+  ::unsetenv("GAITFORGE_WORKER");
+  ASSERT_TRUE(run.exit.success()) << run.output;
+  EXPECT_EQ(args_of("server"), "--sync --agent-port 0 --server-port 0 --no-referee --seed 7 --quiet\n");
+}
+
 TEST_F(ga_trial, AServerIgnoringSigtermIsKilled) {
   modes("stubborn", "normal");
   const ProgramRun run = trial();
