@@ -123,12 +123,15 @@ FamilyHeadingControl read_heading_control(const Reader& reader, const toml::node
   }
   for (const toml::node& item : *steer->as_array()) {
     const toml::table& term = reader.table_of(item, "heading_control.steer");
-    reader.only_keys(term, "heading_control.steer", {"joints", "gain_deg_per_deg", "feedforward_deg_per_deg_s"});
+    reader.only_keys(term, "heading_control.steer", {"joints", "gain_deg_per_deg", "rate_gain_deg_per_deg_s", "feedforward_deg_per_deg_s"});
     FamilyHeadingSteer out;
     out.joints = read_joint_list(reader, term, "heading_control.steer.joints");
     const toml::node* gain = term.get("gain_deg_per_deg");
     if (gain == nullptr) reader.fail(&term, "heading_control.steer.gain_deg_per_deg", "missing");
     out.gain_deg_per_deg = read_family_value(reader, *gain, "heading_control.steer.gain_deg_per_deg", genes);
+    if (const toml::node* rate_gain = term.get("rate_gain_deg_per_deg_s")) {
+      out.rate_gain_deg_per_deg_s = read_family_value(reader, *rate_gain, "heading_control.steer.rate_gain_deg_per_deg_s", genes);
+    }
     if (const toml::node* feedforward = term.get("feedforward_deg_per_deg_s")) {
       out.feedforward_deg_per_deg_s = read_family_value(reader, *feedforward, "heading_control.steer.feedforward_deg_per_deg_s", genes);
     }
@@ -303,9 +306,10 @@ HeadingControlSettings decode_heading_control(const GaitFamily& family, std::spa
   settings.average_window_s = std::max(0.0, value_of(family.heading_control->average_periods, genes)) * value_of(family.period_s, genes);
   for (const FamilyHeadingSteer& steer : family.heading_control->steer) {
     const double gain = value_of(steer.gain_deg_per_deg, genes);
+    const double rate_gain = value_of(steer.rate_gain_deg_per_deg_s, genes);
     const double feedforward = value_of(steer.feedforward_deg_per_deg_s, genes);
-    if (gain == 0.0 && feedforward == 0.0) continue;
-    for (const nao::JointId joint : steer.joints) settings.terms.push_back({joint, gain, feedforward});
+    if (gain == 0.0 && rate_gain == 0.0 && feedforward == 0.0) continue;
+    for (const nao::JointId joint : steer.joints) settings.terms.push_back({joint, gain, rate_gain, feedforward});
   }
   return settings;
 }

@@ -9,6 +9,7 @@ HeadingControl::HeadingControl(HeadingControlSettings settings) : settings_(std:
 
 void HeadingControl::reset() {
   estimate_deg_ = 0.0;
+  yaw_rate_deg_s_ = 0.0;
   clock_s_ = 0.0;
   window_.clear();
   window_sum_deg_ = 0.0;
@@ -25,6 +26,7 @@ void HeadingControl::command_yaw_rate_deg_s(double rate_deg_s) { commanded_rate_
 
 void HeadingControl::update(double yaw_rate_deg_s, double dt_s) {
   estimate_deg_ += yaw_rate_deg_s * dt_s;
+  yaw_rate_deg_s_ = yaw_rate_deg_s;
   clock_s_ += dt_s;
   if (settings_.average_window_s > 0.0) {
     window_.emplace_back(clock_s_, estimate_deg_);
@@ -43,10 +45,17 @@ double HeadingControl::averaged_estimate_deg() const {
   return window_.empty() ? estimate_deg_ : window_sum_deg_ / static_cast<double>(window_.size());
 }
 
+double HeadingControl::averaged_yaw_rate_deg_s() const {
+  if (window_.size() < 2) return yaw_rate_deg_s_;
+  return (window_.back().second - window_.front().second) / (window_.back().first - window_.front().first);
+}
+
 void HeadingControl::add_steering(JointAngles& targets_deg) const {
   const double error = error_deg();
+  const double rate_error = commanded_rate_deg_s_ - averaged_yaw_rate_deg_s();
   for (const HeadingTerm& term : settings_.terms) {
-    targets_deg[nao::index(term.joint)] += term.gain_deg_per_deg * error + term.feedforward_deg_per_deg_s * commanded_rate_deg_s_;
+    targets_deg[nao::index(term.joint)] += term.gain_deg_per_deg * error + term.rate_gain_deg_per_deg_s * rate_error +
+                                          term.feedforward_deg_per_deg_s * commanded_rate_deg_s_;
   }
 }
 

@@ -230,13 +230,14 @@ TEST_F(AgentEndToEnd, SameSeedSameTrial) {
 // Heading control (heading_control.hpp) on the straight 19-gene walk: the hip rolls steer by
 // 0.1 deg per degree of heading error.
 const std::string kHipRollSteering =
-    "K_heading_hip_roll = 0.1\nK_heading_lhyp = 0.0\nK_heading_rhyp = 0.0\nP_heading_average = 0.0\n";
+    "K_heading_hip_roll = 0.1\nK_heading_rate_hip_roll = 0.0\nK_heading_lhyp = 0.0\nK_heading_rhyp = 0.0\nP_heading_average = 0.0\n";
 
 TEST_F(AgentEndToEnd, HeadingControlWithAllGainsZeroIsTheOpenLoopTrial) {
   const std::string open = run_straight_gait("paper-19-sym.toml", "", 5.0);
   restart_server();
   const std::string zero = run_straight_gait(
-      "paper-19-sym-heading.toml", "K_heading_hip_roll = 0.0\nK_heading_lhyp = 0.0\nK_heading_rhyp = 0.0\nP_heading_average = 1.0\n",
+      "paper-19-sym-heading.toml", "K_heading_hip_roll = 0.0\nK_heading_rate_hip_roll = 0.0\nK_heading_lhyp = 0.0\nK_heading_rhyp = 0.0\n"
+      "P_heading_average = 1.0\n",
       5.0, {}, 5.0);
   EXPECT_EQ(open, zero);
 }

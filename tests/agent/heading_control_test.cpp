@@ -19,13 +19,14 @@ namespace gaitforge::agent {
 namespace {
 
 const std::filesystem::path kFamilies = std::filesystem::path(GAITFORGE_SOURCE_DIR) / "configs" / "families";
-const char* const kGains[] = {"K_heading_hip_roll", "K_heading_lhyp", "K_heading_rhyp", "P_heading_average"};
+const char* const kGains[] = {"K_heading_hip_roll", "K_heading_rate_hip_roll", "K_heading_lhyp", "K_heading_rhyp",
+                              "P_heading_average"};
 
 constexpr double kHipRollGain = 0.1;
 
 HeadingControl hip_roll_control(double average_window_s = 0.0) {
   HeadingControlSettings settings;
-  settings.terms = {{nao::JointId::l_hip_roll, kHipRollGain, 0.0}, {nao::JointId::r_hip_roll, kHipRollGain, 0.5}};
+  settings.terms = {{nao::JointId::l_hip_roll, kHipRollGain, 0.0, 0.0}, {nao::JointId::r_hip_roll, kHipRollGain, 0.0, 0.5}};
   settings.error_limit_deg = 20.0;
   settings.average_window_s = average_window_s;
   return HeadingControl(settings);
@@ -64,6 +65,19 @@ TEST(AgentHeadingControl, ACommandedYawRateTurnsTheCommandWithinTheErrorLimit) {
   EXPECT_NEAR(control.error_deg(), -20.0, 1e-9);
   control.command_heading_deg(-5.0);
   EXPECT_NEAR(control.error_deg(), -5.0, 1e-9);
+}
+
+TEST(AgentHeadingControl, TheRateGainDampsTheYawRateOverTheWindow) {
+  HeadingControlSettings settings;
+  settings.terms = {{nao::JointId::l_hip_roll, 0.0, 0.2, 0.0}};
+  settings.average_window_s = 0.2;
+  HeadingControl control(settings);
+  control.command_yaw_rate_deg_s(2.0);
+  for (int k = 0; k < 30; ++k) control.update(k < 20 ? 0.0 : 6.0, 0.02);  // turning at 6 deg/s for the last 0.2 s
+  EXPECT_NEAR(control.averaged_yaw_rate_deg_s(), 6.0, 1e-9);  // the window holds only the turn
+  JointAngles targets{};
+  control.add_steering(targets);
+  EXPECT_NEAR(targets[nao::index(nao::JointId::l_hip_roll)], 0.2 * (2.0 - 6.0), 1e-9);
 }
 
 TEST(AgentHeadingControl, TheAveragedEstimateRemovesASwingOfOnePeriod) {
@@ -114,7 +128,7 @@ TEST(AgentHeadingControl, TheHeadingFamilyIsPaper19SymWithItsGainsBeforeThePerio
   expected.insert(expected.end() - 1, std::begin(kGains), std::end(kGains));
   EXPECT_EQ(closed->genes, expected);
   const GaitFile a = straight_gait_in("paper-19-sym.toml", {});
-  const GaitFile b = straight_gait_in("paper-19-sym-heading.toml", {0.1, -0.2, 0.3, 1.0});
+  const GaitFile b = straight_gait_in("paper-19-sym-heading.toml", {0.1, 0.0, -0.2, 0.3, 1.0});
   ASSERT_EQ(a.gait.joints.size(), b.gait.joints.size());
   for (std::size_t j = 0; j < a.gait.joints.size(); ++j) {
     EXPECT_EQ(a.gait.joints[j].joint, b.gait.joints[j].joint);
@@ -131,7 +145,7 @@ TEST(AgentHeadingControl, TheHeadingFamilyIsPaper19SymWithItsGainsBeforeThePerio
   EXPECT_EQ(b.heading.terms[3].joint, nao::JointId::r_hip_yaw_pitch);
   EXPECT_EQ(b.heading.average_window_s, b.gait.period_s);
   EXPECT_TRUE(a.heading.terms.empty());
-  EXPECT_TRUE(straight_gait_in("paper-19-sym-heading.toml", {0.0, 0.0, 0.0, 1.0}).heading.terms.empty());
+  EXPECT_TRUE(straight_gait_in("paper-19-sym-heading.toml", {0.0, 0.0, 0.0, 0.0, 1.0}).heading.terms.empty());
 }
 
 TEST(AgentHeadingControl, AllGainsZeroCommandsTheOpenLoopGaitBitForBit) {
@@ -139,11 +153,11 @@ TEST(AgentHeadingControl, AllGainsZeroCommandsTheOpenLoopGaitBitForBit) {
   // The gyro reads a steady turn, so a non-zero gain would steer.
   const double yaw_rate_deg_s = 8.0;
   const std::vector<std::string> open = commanded_frames(straight_gait_in("paper-19-sym.toml", {}), cycles, yaw_rate_deg_s);
-  GaitFile zero = straight_gait_in("paper-19-sym-heading.toml", {0.0, 0.0, 0.0, 1.0});
+  GaitFile zero = straight_gait_in("paper-19-sym-heading.toml", {0.0, 0.0, 0.0, 0.0, 1.0});
   zero.trial.commanded_yaw_rate_deg_s = 10.0;  // a command without gains steers nothing
   EXPECT_EQ(open, commanded_frames(zero, cycles, yaw_rate_deg_s));
   const std::vector<std::string> closed =
-      commanded_frames(straight_gait_in("paper-19-sym-heading.toml", {0.1, 0.0, 0.0, 0.0}), cycles, yaw_rate_deg_s);
+      commanded_frames(straight_gait_in("paper-19-sym-heading.toml", {0.1, 0.0, 0.0, 0.0, 0.0}), cycles, yaw_rate_deg_s);
   int differing = 0;
   for (int k = 0; k < cycles; ++k) {
     if (k <= 20) {

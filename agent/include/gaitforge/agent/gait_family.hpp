@@ -80,6 +80,7 @@ enum class FamilyKind { periodic, keyframes };
 struct FamilyHeadingSteer {
   std::vector<nao::JointId> joints;
   FamilyValue gain_deg_per_deg;
+  FamilyValue rate_gain_deg_per_deg_s;
   FamilyValue feedforward_deg_per_deg_s;
 };
 

@@ -12,10 +12,12 @@
 
 namespace gaitforge::agent {
 
-// One steered joint: target += gain * heading error + feedforward * commanded yaw rate.
+// One steered joint: target += gain * heading error + rate gain * yaw rate error + feedforward *
+// commanded yaw rate.
 struct HeadingTerm {
   nao::JointId joint{};
   double gain_deg_per_deg = 0.0;           // times the heading error (commanded - estimate)
+  double rate_gain_deg_per_deg_s = 0.0;    // times the yaw rate error (commanded - estimated rate): damping
   double feedforward_deg_per_deg_s = 0.0;  // times the commanded yaw rate
 };
 
@@ -53,6 +55,8 @@ class HeadingControl {
   // The mean of the estimate over the averaging window (the latest estimate without one).
   double averaged_estimate_deg() const;
   double error_deg() const { return commanded_deg_ - averaged_estimate_deg(); }
+  // The yaw rate over the averaging window (the latest rate without one).
+  double averaged_yaw_rate_deg_s() const;
   const HeadingControlSettings& settings() const { return settings_; }
 
  private:
@@ -60,6 +64,7 @@ class HeadingControl {
 
   HeadingControlSettings settings_;
   double estimate_deg_ = 0.0;
+  double yaw_rate_deg_s_ = 0.0;  // the latest
   double clock_s_ = 0.0;                          // time since reset()
   std::deque<std::pair<double, double>> window_;  // (clock s, estimate deg) within the averaging window, oldest first
   double window_sum_deg_ = 0.0;
