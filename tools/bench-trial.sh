@@ -12,7 +12,10 @@
 # ones to read for syscalls. Then ga_bench's real-trial benchmarks (a standing genome, 16 random genomes of the
 # paper's bounds; 1 and 2 workers) run ROUNDS times, old and new alternating. Needs perf and
 # strace; the figures are per trial (the walk runs 557 cycles) and shares of a loaded machine
-# scatter, so read the ratios printed in the same run.
+# scatter, so read the ratios printed in the same run. The new build also runs as `kept`: its
+# trials on a worker's kept server (gaitforge-trial --worker), whose CPU is counted by attaching
+# perf to it (`perf stat -p`, `perf record -p`) for the trials' duration; old and new trials run
+# with a server of their own (--fresh-server where the build knows it).
 set -euo pipefail
 
 old_dir=${1:?old build dir}
@@ -26,31 +29,84 @@ trap 'rm -rf "$work"' EXIT
 
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores"
 
-run_trials() {  # bin_dir out_prefix count [wrapper...]
-  local bin=$1 out=$2 count=$3
-  shift 3
+export XDG_RUNTIME_DIR="$work/runtime"  # the kept server's folder, ended with the bench
+mkdir -p "$XDG_RUNTIME_DIR"
+export kept_worker="bench-$$"
+
+# gaitforge-trial's server flag for a tag: the kept server, or one of its own where the build
+# has kept servers at all (an old build has neither flag).
+server_flag() {  # bin_dir tag
+  if [ "$2" = kept ]; then echo "--worker $kept_worker"
+  elif "$1/gaitforge-trial" --help | grep -q -- --fresh-server; then echo --fresh-server; fi
+}
+
+run_trials() {  # bin_dir out_prefix count flags [wrapper...]
+  local bin=$1 out=$2 count=$3 flags=$4
+  shift 4
   for ((i = 0; i < count; i++)); do
-    "$@" "$bin/gaitforge-trial" --params "$gait" --fitness-out "$out-$i.toml" --seed 1 2>/dev/null
+    # shellcheck disable=SC2086
+    "$@" "$bin/gaitforge-trial" --params "$gait" --fitness-out "$out-$i.toml" --seed 1 $flags 2>/dev/null
   done
 }
 
-# Total CPU (ms per trial) of gaitforge-trial and its children.
-total_cpu_ms() {  # bin_dir tag
-  local stat="$work/$2.stat"
-  perf stat -x, -e task-clock -o "$stat" -- bash -c "$(declare -f run_trials); run_trials '$1' '$work/$2' $trials"
-  awk -F, -v n="$trials" '$3 == "task-clock" { printf "%.1f", $1 / n }' "$stat"
+kept_pid() { cut -d' ' -f1 "$XDG_RUNTIME_DIR"/gaitforge-kept-servers/*/state; }
+
+# Runs `command...` with, for the kept tag, perf attached to the kept server meanwhile.
+with_kept_server() {  # tag perf_args_for_server... -- command...
+  local tag=$1
+  shift
+  local server_args=()
+  while [ "$1" != -- ]; do server_args+=("$1"); shift; done
+  shift
+  if [ "$tag" != kept ]; then "$@"; return; fi
+  perf "${server_args[@]}" -p "$(kept_pid)" 2>/dev/null &
+  local watcher=$!
+  sleep 0.5  # perf attached
+  "$@"
+  kill -INT "$watcher" 2>/dev/null || true
+  wait "$watcher" || true
 }
 
-# Inclusive share (%) of samples per process and function.
-profile() {  # bin_dir tag
-  perf record -q -F 2000 --call-graph dwarf,16384 -o "$work/$2.perf" -- \
-    bash -c "$(declare -f run_trials); run_trials '$1' '$work/$2-p' $trials" 2>/dev/null
-  perf report -i "$work/$2.perf" --children --sort comm,sym --stdio -g none --percent-limit 0 2>/dev/null |
+# Total CPU (ms per trial) of gaitforge-trial and its children (and the kept server).
+total_cpu_ms() {  # bin_dir tag
+  local stat="$work/$2.stat" flags
+  flags=$(server_flag "$1" "$2")
+  [ "$2" = kept ] && run_trials "$1" "$work/warm" 1 "$flags"
+  with_kept_server "$2" stat -x, -e task-clock -o "$work/$2-srv.stat" -- \
+    perf stat -x, -e task-clock -o "$stat" -- bash -c "$(declare -f run_trials); run_trials '$1' '$work/$2' $trials '$flags'"
+  [ "$2" = kept ] && cat "$work/$2-srv.stat" >> "$stat"
+  awk -F, -v n="$trials" '$3 == "task-clock" { s += $1 } END { printf "%.1f", s / n }' "$stat"
+}
+
+# Inclusive share (%) of samples per process and function, of the samples in one recording.
+shares_of() {  # perf_file shares_file
+  perf report -i "$1" --children --sort comm,sym --stdio -g none --percent-limit 0 2>/dev/null |
     awk '$1 ~ /%$/ { comm = $3; p = $1; sub(/^[^[]*\[[.k]\] /, ""); sub(/[ \t]+$/, ""); printf "%s\t%s\t%s\n", comm, $0, p }' \
-      > "$work/$2.shares"
+      > "$2"
   # Self samples per process (its whole CPU).
-  perf report -i "$work/$2.perf" --no-children --sort comm --stdio -g none 2>/dev/null |
-    awk '$1 ~ /%$/ { printf "%s\tTOTAL\t%s\n", $2, $1 }' >> "$work/$2.shares"
+  perf report -i "$1" --no-children --sort comm --stdio -g none 2>/dev/null |
+    awk '$1 ~ /%$/ { printf "%s\tTOTAL\t%s\n", $2, $1 }' >> "$2"
+}
+
+profile() {  # bin_dir tag
+  local flags
+  flags=$(server_flag "$1" "$2")
+  with_kept_server "$2" record -q -F 2000 --call-graph dwarf,16384 -o "$work/$2-srv.perf" -- \
+    perf record -q -F 2000 --call-graph dwarf,16384 -o "$work/$2.perf" -- \
+    bash -c "$(declare -f run_trials); run_trials '$1' '$work/$2-p' $trials '$flags'" 2>/dev/null
+  shares_of "$work/$2.perf" "$work/$2.shares"
+  if [ "$2" = kept ]; then
+    # The kept server's own recording, as shares of the whole trial's CPU.
+    shares_of "$work/$2-srv.perf" "$work/$2-srv.shares"
+    local server_ms trials_ms
+    server_ms=$(awk -F, -v n="$trials" '$3 == "task-clock" { printf "%.3f", $1 / n }' "$work/$2-srv.stat")
+    trials_ms=$(awk -v a="${cpu[$2]}" -v b="$server_ms" 'BEGIN { printf "%.3f", a - b }')
+    awk -F'\t' -v f="$(awk -v a="$trials_ms" -v t="${cpu[$2]}" 'BEGIN { print a / t }')" \
+      '{ gsub(/%/, "", $3); printf "%s\t%s\t%.4f\n", $1, $2, $3 * f }' "$work/$2.shares" > "$work/$2.tmp"
+    awk -F'\t' -v f="$(awk -v a="$server_ms" -v t="${cpu[$2]}" 'BEGIN { print a / t }')" \
+      '{ gsub(/%/, "", $3); printf "%s\t%s\t%.4f\n", $1, $2, $3 * f }' "$work/$2-srv.shares" >> "$work/$2.tmp"
+    mv "$work/$2.tmp" "$work/$2.shares"
+  fi
 }
 
 share() {  # tag comm symbol -> percent of all samples
@@ -58,14 +114,32 @@ share() {  # tag comm symbol -> percent of all samples
 }
 
 syscalls_per_trial() {  # bin_dir tag
-  strace -f -c -o "$work/$2.strace" "$1/gaitforge-trial" --params "$gait" --fitness-out "$work/$2-s.toml" --seed 1 2>/dev/null
+  local flags
+  flags=$(server_flag "$1" "$2")
+  # shellcheck disable=SC2086
+  strace -f -c -o "$work/$2.strace" "$1/gaitforge-trial" --params "$gait" --fitness-out "$work/$2-s.toml" --seed 1 \
+    $flags 2>/dev/null
+  if [ "$2" = kept ]; then
+    # The kept server's own, for the same trial.
+    strace -f -c -o "$work/$2-srv.strace" -p "$(kept_pid)" 2>/dev/null &
+    local watcher=$!
+    sleep 0.5
+    # shellcheck disable=SC2086
+    "$1/gaitforge-trial" --params "$gait" --fitness-out "$work/$2-s2.toml" --seed 1 $flags 2>/dev/null
+    sleep 0.2
+    kill -INT "$watcher" 2>/dev/null || true
+    wait "$watcher" || true
+    awk '$NF == "total" { s += $(NF-2) } END { print s }' "$work/$2.strace" "$work/$2-srv.strace"
+    return
+  fi
   awk '$NF == "total" { print $(NF-2) }' "$work/$2.strace"
 }
 
+tags=(old new kept)
+dir_of() { if [ "$1" = old ]; then echo "$old_dir"; else echo "$new_dir"; fi; }
 declare -A cpu syscalls
-for tag in old new; do
-  dir=$old_dir
-  [ "$tag" = new ] && dir=$new_dir
+for tag in "${tags[@]}"; do
+  dir=$(dir_of "$tag")
   cpu[$tag]=$(total_cpu_ms "$dir/bin" "$tag")
   profile "$dir/bin" "$tag"
   syscalls[$tag]=$(syscalls_per_trial "$dir/bin" "$tag")
@@ -81,11 +155,16 @@ same_fitness() {  # file_a file_b
 }
 for ((i = 0; i < trials; i++)); do
   same_fitness "$work/old-$i.toml" "$work/new-$i.toml" || echo "FITNESS FILES DIFFER: walk trial $i"
+  cmp -s "$work/new-$i.toml" "$work/kept-$i.toml" || echo "FITNESS FILES DIFFER: walk trial $i, kept server"
 done
-for tag in old new; do
-  dir=$old_dir
-  [ "$tag" = new ] && dir=$new_dir
-  "$dir/bin/gaitforge-evolve" --config "$repo/configs/ga/paper.toml" --out "$work/$tag-run" --population 32 \
+# The new build's evolution runs on kept servers by default; "new" here asks for fresh ones.
+sed 's|"{seed}"\]|"{seed}", "--fresh-server"]|' "$repo/configs/ga/paper.toml" > "$work/paper-fresh.toml"
+for tag in "${tags[@]}"; do
+  config=$repo/configs/ga/paper.toml
+  [ "$tag" = new ] && config=$work/paper-fresh.toml
+  # An older build reads its own tree's config (the same GA and genes, without the newer keys).
+  [ "$tag" = old ] && [ -f "$old_dir/../configs/ga/paper.toml" ] && config=$old_dir/../configs/ga/paper.toml
+  "$(dir_of "$tag")/bin/gaitforge-evolve" --config "$config" --out "$work/$tag-run" --population 32 \
     --generations 1 --workers 2 > /dev/null 2>&1
 done
 compared=0
@@ -93,10 +172,13 @@ fell=0
 for fitness in "$work"/old-run/gen-*/ind-*/fitness.toml; do
   twin=$work/new-run/${fitness#"$work/old-run/"}
   same_fitness "$fitness" "$twin" || echo "FITNESS FILES DIFFER: ${fitness#"$work/old-run/"}"
+  cmp -s "$twin" "$work/kept-run/${fitness#"$work/old-run/"}" || echo "FITNESS FILES DIFFER: ${fitness#"$work/old-run/"}, kept server"
   compared=$((compared + 1))
   grep -q '^fell = true' "$fitness" && fell=$((fell + 1))
 done
 echo "fitness files compared (every shared key = value line), old against new: $((compared + trials)) ($fell of them falls)"
+echo "and byte for byte, new (a server per trial) against kept (the worker's kept server): $((compared + trials))"
+grep -q 'kept server' "$work"/kept-run/gen-000/ind-000/log.txt 2>/dev/null && echo "(the kept run fell back: see its logs)"
 
 stages=(
   "gaitforge-serve|gaitforge::sim::step|server: simulation steps (sim::step)"
@@ -118,23 +200,25 @@ stages=(
 )
 
 ms() { awk -v p="$1" -v c="$2" 'BEGIN { printf "%.1f", p * c / 100 }'; }
-printf "\n%-52s %10s %10s %7s\n" "CPU per trial (ms), stage" old new new/old
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a > 0) printf "%.2f", b / a }'; }
+printf "\n%-52s %9s %9s %9s %8s %8s\n" "CPU per trial (ms), stage" old new kept new/old kept/old
 for entry in "${stages[@]}"; do
   IFS='|' read -r comm symbol label <<<"$entry"
   o=$(ms "$(share old "$comm" "$symbol")" "${cpu[old]}")
   n=$(ms "$(share new "$comm" "$symbol")" "${cpu[new]}")
-  printf "%-52s %10s %10s %7s\n" "$label" "$o" "$n" "$(awk -v a="$o" -v b="$n" 'BEGIN { if (a > 0) printf "%.2f", b / a }')"
+  k=$(ms "$(share kept "$comm" "$symbol")" "${cpu[kept]}")
+  printf "%-52s %9s %9s %9s %8s %8s\n" "$label" "$o" "$n" "$k" "$(ratio "$o" "$n")" "$(ratio "$o" "$k")"
 done
-printf "%-52s %10s %10s %7s\n" "all processes (perf stat)" "${cpu[old]}" "${cpu[new]}" \
-  "$(awk -v a="${cpu[old]}" -v b="${cpu[new]}" 'BEGIN { printf "%.2f", b / a }')"
-for tag in old new; do
+printf "%-52s %9s %9s %9s %8s %8s\n" "all processes (perf stat)" "${cpu[old]}" "${cpu[new]}" "${cpu[kept]}" \
+  "$(ratio "${cpu[old]}" "${cpu[new]}")" "$(ratio "${cpu[old]}" "${cpu[kept]}")"
+for tag in "${tags[@]}"; do
   step=$(ms "$(share $tag gaitforge-serve gaitforge::sim::step)" "${cpu[$tag]}")
   printf "%s: all / simulation steps = %s; syscalls per trial (strace -f -c) %s\n" "$tag" \
     "$(awk -v a="${cpu[$tag]}" -v b="$step" 'BEGIN { printf "%.2f", a / b }')" "${syscalls[$tag]}"
 done
 
 echo
-echo "evaluations per minute (ga_bench, wall time), rounds alternating old and new:"
+echo "evaluations per minute (ga_bench, wall time), rounds alternating old and new (new: on kept servers):"
 touch "$work/evals"
 for ((r = 1; r <= rounds; r++)); do
   for tag in old new; do
