@@ -20,6 +20,12 @@ add_library(gaitforge_agent
   src/trace_writer.cpp
   src/ground_truth_tracker.cpp
   src/trial.cpp
+  src/agent_program.cpp
+  src/ball_sight.cpp
+  src/head_aim.cpp
+  src/body_motion.cpp
+  src/player_file.cpp
+  src/player.cpp
   src/agent_link.cpp
   src/stop_signal.cpp
 )
@@ -31,3 +37,7 @@ target_link_libraries(gaitforge_agent
 add_executable(gaitforge-agent src/main.cpp)
 target_link_libraries(gaitforge-agent PRIVATE gaitforge_agent gaitforge_paths CLI11::CLI11 fmt::fmt spdlog::spdlog)
 install(TARGETS gaitforge-agent)
+
+add_executable(gaitforge-watch src/watch_main.cpp)
+target_link_libraries(gaitforge-watch PRIVATE gaitforge_agent CLI11::CLI11 fmt::fmt Threads::Threads)
+install(TARGETS gaitforge-watch)

@@ -1,5 +1,6 @@
 // gaitforge-agent: one NAO on an rcssserver3d-compatible server, walking a Fourier-series gait;
-// with --monitor-port it runs one scored trial and writes the fitness file.
+// with --monitor-port it runs one scored trial and writes the fitness file; with --behaviour
+// player it plays: finds the ball, turns and walks to it.
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
@@ -14,6 +15,8 @@
 #include "gaitforge/agent/agent_link.hpp"
 #include "gaitforge/agent/fitness.hpp"
 #include "gaitforge/agent/gait_file.hpp"
+#include "gaitforge/agent/player.hpp"
+#include "gaitforge/agent/player_file.hpp"
 #include "gaitforge/agent/stop_signal.hpp"
 #include "gaitforge/agent/trace_writer.hpp"
 #include "gaitforge/agent/trial.hpp"
@@ -36,6 +39,26 @@ int stopped(int signal) {
   return 128 + signal;
 }
 
+// --behaviour player: the player file's gaits (the walk replaced by --gait), until the game is over.
+int play(const ServerAddress& address, PlayerConfig config, const std::string& player_path, const std::string& gait_path,
+         StopSignal& stop) {
+  Expected<PlayerFile> file = load_player_file(gaitforge::paths::find_data_file(player_path));
+  if (!file.ok()) return fail(file.error().message());
+  config.file = std::move(*file);
+  if (!gait_path.empty()) {
+    Expected<GaitFile> walk = load_gait_file(gaitforge::paths::find_data_file(gait_path));
+    if (!walk.ok()) return fail(walk.error().message());
+    if (walk->phase_reset) return fail(fmt::format("{}: the player does not run [phase_reset] gaits", gait_path));
+    config.file.walk = std::move(*walk);
+  }
+  Player player(std::move(config));
+  Status ran = run_agent(player, address, {}, &stop);
+  if (stop.check() != 0) return 128 + stop.received();
+  if (!ran.ok()) return fail(ran.error().message());
+  spdlog::info("game over after {} percepts", player.percepts());
+  return EXIT_SUCCESS;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -53,6 +76,8 @@ int main(int argc, char** argv) {
   bool sync = false;
   std::uint64_t seed = 0;
   bool verbose = false;
+  std::string behaviour = "walk";
+  std::string player_path = "configs/player/default.toml";
   app.add_option("--host", address.host, "server host")->capture_default_str();
   app.add_option("--port", address.agent_port, "agent port")->capture_default_str()->check(CLI::Range(1, 65535));
   app.add_option("--monitor-port", monitor_port,
@@ -69,12 +94,27 @@ int main(int argc, char** argv) {
   app.add_option("--fitness-out", fitness_out, "write the trial's fitness file (TOML, atomic) here");
   app.add_option("--trace-out", trace_out, "write the per-cycle trace (CSV) here");
   app.add_option("--seed", seed, "run seed (the agent draws no random numbers; kept for the evaluation template)");
+  app.add_option("--behaviour", behaviour,
+                 "walk: the gait (a trial with --monitor-port); player: find the ball, turn and walk to it (no --monitor-port)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"walk", "player"}));
+  app.add_option("--player", player_path, "player file of --behaviour player (configs/player/*.toml)")->capture_default_str();
   app.add_flag("-v,--verbose", verbose, "log every phase change");
   CLI11_PARSE(app, argc, argv);
   spdlog::set_default_logger(spdlog::stderr_color_st("gaitforge-agent"));  // stdout stays free for callers
   spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info);
   (void)sync;
   (void)seed;
+
+  if (beam.size() == 3) config.beam = std::array<double, 3>{beam[0], beam[1], beam[2]};
+  if (behaviour == "player") {
+    if (monitor_port || !params_path.empty() || trial_s || !fitness_out.empty() || !trace_out.empty()) {
+      return fail("--behaviour player plays without a trainer: it takes none of --monitor-port, --params, --trial, "
+                  "--fitness-out, --trace-out");
+    }
+    PlayerConfig player{config.team_name, config.unum, config.robot_type, config.beam, {}};
+    return play(address, std::move(player), player_path, gait_path, stop);
+  }
 
   // A gait named as in a checkout (configs/gaits/X.toml) is also found in the installation.
   const std::string gait_file = gaitforge::paths::find_data_file(!params_path.empty() ? params_path : gait_path).string();
@@ -85,7 +125,6 @@ int main(int argc, char** argv) {
   } else {
     config.gait.gait = FourierGait{1.0, {}};  // no gait: hold the zero pose
   }
-  if (beam.size() == 3) config.beam = std::array<double, 3>{beam[0], beam[1], beam[2]};
   address.monitor_port = monitor_port;
   config.use_trainer = monitor_port.has_value();
   if (trial_s) {

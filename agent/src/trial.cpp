@@ -61,14 +61,7 @@ Trial::Trial(AgentConfig config)
       tracker_(config_.robot_type),
       heading_(config_.gait.heading) {}
 
-std::string Trial::opening_frame() const {
-  protocol::SceneCommand scene{"rsg/agent/nao/nao.rsg", std::nullopt};
-  if (config_.robot_type != 0) scene = {"rsg/agent/nao/nao_hetero.rsg", config_.robot_type};
-  const protocol::AgentCommand commands[] = {scene, protocol::SynCommand{}};
-  std::string out;
-  protocol::write_agent_commands(commands, out);
-  return out;
-}
+std::string Trial::opening_frame() const { return scene_frame(config_.robot_type); }
 
 Status Trial::on_monitor_frame(std::string_view frame) {
   Status applied = tracker_.apply(frame);
@@ -152,11 +145,7 @@ Status Trial::advance(CycleOutput& out) {
     }
     case Phase::awaiting_init:
       if (!unum_ || !side_) {
-        if (waited > kInitTimeoutCycles) {
-          return Error{fmt::format("the server refused init (unum {}, team {}): no (unum ...)(team ...) in {} percepts "
-                                   "(number taken, team full, a third team, or robot type rules)",
-                                   config_.unum, config_.team_name, kInitTimeoutCycles)};
-        }
+        if (waited > kInitTimeoutCycles) return refused_init(config_.unum, config_.team_name);
         return success();
       }
       if (config_.beam) {

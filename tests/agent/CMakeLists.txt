@@ -17,6 +17,7 @@ gaitforge_add_test(agent_tests
     ground_truth_test.cpp
     replay_server.cpp
     replay_test.cpp
+    player_test.cpp
   LIBS gaitforge_agent fmt::fmt tomlplusplus::tomlplusplus Threads::Threads
   SANITIZE
   TIMEOUT 60)
@@ -25,6 +26,12 @@ gaitforge_add_test(agent_end_to_end_tests
   SOURCES end_to_end_test.cpp child_process.cpp stop_signal_test.cpp
   LIBS tomlplusplus::tomlplusplus fmt::fmt
   TIMEOUT 120)
+
+# The player from a start 1 m from the ball, facing it, on our server, timed by the harness's trainer client.
+add_test(NAME agent.PlayerReachesTheBallFromOneStart
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/player_harness.py reach --bin ${CMAKE_BINARY_DIR}/bin
+          --player ${CMAKE_SOURCE_DIR}/configs/player/default.toml --start 1,180,0 --timeout-s 10 --require)
+set_tests_properties(agent.PlayerReachesTheBallFromOneStart PROPERTIES TIMEOUT 60 LABELS agent_end_to_end_tests)
 
 if(GAITFORGE_BENCHMARKS)
   add_executable(agent_bench agent_bench.cpp)

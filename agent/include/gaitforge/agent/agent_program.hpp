@@ -16,6 +16,16 @@ struct CycleOutput {
   std::vector<std::string> trainer_frames;  // payloads for the monitor port, one command each
 };
 
+// Give up on init after this many percepts without (unum ...)(team ...) in GS.
+inline constexpr int kInitTimeoutCycles = 150;
+
+// The opening frame of every program: (scene rsg/agent/nao/nao.rsg)(syn), or nao_hetero.rsg with
+// the type for types 1-4.
+std::string scene_frame(int robot_type);
+
+// The error for an init the server never confirmed.
+Error refused_init(int unum, std::string_view team_name);
+
 class AgentProgram {
  public:
   virtual ~AgentProgram() = default;

@@ -43,8 +43,7 @@ struct AgentConfig {
 enum class Phase { awaiting_first_percept, awaiting_init, awaiting_body, placing, awaiting_play_mode, ramp, gait, done };
 std::string_view to_string(Phase phase);
 
-// Give up on the server after this many percepts without the awaited event.
-inline constexpr int kInitTimeoutCycles = 150;
+// Give up on the server after this many percepts without the awaited event (and kInitTimeoutCycles).
 inline constexpr int kBodyTimeoutCycles = 250;
 inline constexpr int kPlaceTimeoutCycles = 100;
 

@@ -1,0 +1,46 @@
+// The player file (configs/player/*.toml, TOML): the gaits the player behaviour walks and turns
+// with, the motions it gets up with, and the thresholds of its approach to the ball and of its head's search. Paths in it are
+// relative to the file. agent/README.md lists the keys.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+
+#include "gaitforge/agent/gait_file.hpp"
+#include "gaitforge/error/expected.hpp"
+
+namespace gaitforge::agent {
+
+struct ApproachSettings {
+  double stop_distance_m = 0.4;     // stand once the ball is this close
+  double restart_distance_m = 0.8;  // standing at the ball: go again once it is this far
+  double walk_within_deg = 20.0;    // turning: walk once the ball's bearing is this small
+  double turn_beyond_deg = 45.0;    // walking: turn once the ball's bearing is this large
+  double lost_after_s = 1.5;        // no sight of the ball this long: stand and search
+  double steer_gain_deg_per_deg = 0.0;  // walking: hip yaw-pitch offset per degree of the ball's bearing (0: off)
+  double steer_max_deg = 12.0;          // and at most this
+  double switch_ramp_s = 1.0;       // ramp from the measured pose into standing (gaits: their own ramp_s)
+};
+
+struct HeadSettings {
+  double scan_pitch_deg = -25.0;      // head pitch while searching (negative looks down)
+  double scan_speed_deg_s = 120.0;    // neck yaw sweep over its range while searching
+  double track_speed_deg_s = 240.0;   // how fast the head's targets follow the ball
+  double search_turn_after_s = 3.0;   // searching this long without the ball: turn the body too
+};
+
+struct PlayerFile {
+  GaitFile walk;
+  GaitFile turn_left;
+  GaitFile turn_right;
+  // [motions]: keyframe motions (configs/motions/*.toml) that get up from lying on the front and
+  // on the back; without one the fallen player lies still until it is upright again.
+  std::optional<KeyframeMotion> getup_front;
+  std::optional<KeyframeMotion> getup_back;
+  ApproachSettings approach;
+  HeadSettings head;
+};
+
+Expected<PlayerFile> load_player_file(const std::filesystem::path& path);
+
+}  // namespace gaitforge::agent
