@@ -8,6 +8,8 @@ add_library(gaitforge_agent
   src/motion_template.cpp
   src/keyframe_template.cpp
   src/motion_player.cpp
+  src/posture.cpp
+  src/getup_sequence.cpp
   src/gait_file.cpp
   src/motion_plan.cpp
   src/joint_controller.cpp

@@ -70,31 +70,39 @@ def stop(server):
             server.wait()
 
 
-def run_on_other_server(args, params, fitness):
-    """The walk figures of params on a fresh other server, or a sentence saying why there are none."""
-    argv, agent_port, monitor_port = server_argv(args.server_command)
+def run_agent_on_other_server(server_command, agent_program, params, fitness, seed, sync, startup_timeout, timeout_s,
+                              figures):
+    """figures(fitness) of one trial of params by agent_program on a fresh other server, or a
+    sentence saying why there are none."""
+    argv, agent_port, monitor_port = server_argv(server_command)
     try:
         server = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     except OSError as e:
         return f"cannot start the other server {argv[0]}: {e.strerror}"
     try:
-        failure = wait_until_accepting(server, agent_port, args.startup_timeout)
+        failure = wait_until_accepting(server, agent_port, startup_timeout)
         if failure:
             return failure
-        agent = [str(args.agent_program), "--port", str(agent_port), "--monitor-port", str(monitor_port),
-                 "--params", str(params), "--fitness-out", str(fitness), "--seed", str(args.seed)]
-        if args.sync:
+        agent = [str(agent_program), "--port", str(agent_port), "--monitor-port", str(monitor_port),
+                 "--params", str(params), "--fitness-out", str(fitness), "--seed", str(seed)]
+        if sync:
             agent.append("--sync")
         try:
-            result = subprocess.run(agent, capture_output=True, text=True, timeout=args.length * 10 + 60)
+            result = subprocess.run(agent, capture_output=True, text=True, timeout=timeout_s)
         except subprocess.TimeoutExpired:
             return "the agent did not finish in time"
         if result.returncode != 0:
             last = (result.stderr or result.stdout).strip().splitlines()[-1:] or ["no output"]
             return f"agent failed: {last[0]}"
-        return walk_figures(fitness)
+        return figures(fitness)
     finally:
         stop(server)
+
+
+def run_on_other_server(args, params, fitness):
+    """The walk figures of params on a fresh other server, or a sentence saying why there are none."""
+    return run_agent_on_other_server(args.server_command, args.agent_program, params, fitness, args.seed, args.sync,
+                                     args.startup_timeout, args.length * 10 + 60, walk_figures)
 
 
 def cells(figures):

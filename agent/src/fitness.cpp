@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <system_error>
 
@@ -44,7 +45,8 @@ struct NamedKind {
   FitnessKind kind;
 };
 
-constexpr std::array kFitnessKinds{NamedKind{"walk", FitnessKind::walk}, NamedKind{"turn", FitnessKind::turn}};
+constexpr std::array kFitnessKinds{NamedKind{"walk", FitnessKind::walk}, NamedKind{"turn", FitnessKind::turn},
+                                   NamedKind{"getup", FitnessKind::getup}};
 
 }  // namespace
 
@@ -77,8 +79,15 @@ double turn_fitness(const TrialOutcome& outcome, const FitnessSettings& settings
          (outcome.fell ? fall_penalty : 0.0);
 }
 
+double getup_fitness(const GetupOutcome& getup, double fall_penalty) {
+  if (getup.got_up) return getup.getup_time_s;
+  return getup.limit_s + fall_penalty * (1.0 - 0.5 * (getup.uprightness_max + getup.uprightness_end));
+}
+
 double trial_fitness(const TrialOutcome& outcome, const FitnessSettings& settings, double fall_penalty) {
   switch (settings.kind) {
+    case FitnessKind::getup:
+      return outcome.getup ? getup_fitness(*outcome.getup, fall_penalty) : std::numeric_limits<double>::quiet_NaN();
     case FitnessKind::walk:
       return walk_fitness(outcome, settings, fall_penalty);
     case FitnessKind::turn:
@@ -123,6 +132,21 @@ Status write_fitness_file(const std::filesystem::path& path, const TrialOutcome&
         outcome.fell_at_s, outcome.distance_m, outcome.speed_m_s, outcome.sim_time_s, outcome.forward_m,
         outcome.forward_speed_m_s, outcome.heading_drift_deg, outcome.heading_drift_max_deg, outcome.lateral_deviation_m,
         outcome.support_margin_min_m, outcome.position_drift_max_m, outcome.turn_rate_deg_s);
+    if (const std::optional<GetupOutcome>& getup = outcome.getup) {
+      out << fmt::format(
+          "# Kind getup: fitness = getup_time_s if got_up, else getup_limit_s + fall_penalty x (1 - the mean of\n"
+          "# uprightness_max and uprightness_end)\n"
+          "got_up = {}\n"
+          "getup_time_s = {:.17g}\n"
+          "getup_limit_s = {:.17g}\n"
+          "lying_side = \"{}\"\n"
+          "lay_still = {}\n"
+          "getup_started_at_s = {:.17g}\n"
+          "uprightness_max = {:.17g}\n"
+          "uprightness_end = {:.17g}\n",
+          getup->got_up ? "true" : "false", getup->getup_time_s, getup->limit_s, to_string(getup->lying),
+          getup->lay_still ? "true" : "false", getup->getup_started_s, getup->uprightness_max, getup->uprightness_end);
+    }
     out.flush();
     if (!out) return Error{fmt::format("{}: write failed", temporary.string())};
   }

@@ -73,10 +73,22 @@ ControlSettings read_control(const Reader& reader, const toml::table& table) {
   return control;
 }
 
-FitnessSettings read_fitness(const Reader& reader, const toml::table& table) {
+// The lay-down motion of a get-up trial: a motion file, relative to the folder of the file that names it.
+KeyframeMotion read_lay_down(const Reader& reader, const toml::node& node, const std::filesystem::path& base_dir) {
+  const std::optional<std::string> path = node.value_exact<std::string>();
+  if (!path) reader.fail(&node, "fitness.lay_down", "expected the path of a motion file (string)");
+  std::filesystem::path file(*path);
+  if (file.is_relative()) file = base_dir / file;
+  Expected<GaitFile> motion = load_gait_file(file);
+  if (!motion.ok()) reader.fail(&node, "fitness.lay_down", motion.error().message());
+  if (!motion->motion) reader.fail(&node, "fitness.lay_down", fmt::format("{} holds a gait, not a finite motion", file.string()));
+  return std::move(*motion->motion);
+}
+
+FitnessSettings read_fitness(const Reader& reader, const toml::table& table, const std::filesystem::path& base_dir) {
   reader.only_keys(table, "fitness",
                    {"kind", "heading_drift_weight_per_rad", "lateral_deviation_weight_per_m", "support_margin_weight_per_m",
-                    "turn_direction", "position_drift_weight_per_m"});
+                    "turn_direction", "position_drift_weight_per_m", "lay_down", "lay_down_perturb_deg"});
   FitnessSettings fitness;
   if (table.contains("kind")) {
     const std::string kind = reader.string_in(table, "fitness", "kind");
@@ -85,13 +97,26 @@ FitnessSettings read_fitness(const Reader& reader, const toml::table& table) {
     }
     fitness.kind = *fitness_kind_by_name(kind);
   }
-  // A weight of the other kind would be silently ignored: name it instead.
+  // A key of another kind would be silently ignored: name it instead.
   const bool turn = fitness.kind == FitnessKind::turn;
+  const bool getup = fitness.kind == FitnessKind::getup;
   for (const char* key : {"heading_drift_weight_per_rad", "lateral_deviation_weight_per_m", "support_margin_weight_per_m"}) {
-    if (turn && table.contains(key)) reader.fail(table.get(key), fmt::format("fitness.{}", key), "applies to kind = \"walk\" only");
+    if ((turn || getup) && table.contains(key)) reader.fail(table.get(key), fmt::format("fitness.{}", key), "applies to kind = \"walk\" only");
   }
   for (const char* key : {"turn_direction", "position_drift_weight_per_m"}) {
     if (!turn && table.contains(key)) reader.fail(table.get(key), fmt::format("fitness.{}", key), "applies to kind = \"turn\" only");
+  }
+  for (const char* key : {"lay_down", "lay_down_perturb_deg"}) {
+    if (!getup && table.contains(key)) reader.fail(table.get(key), fmt::format("fitness.{}", key), "applies to kind = \"getup\" only");
+  }
+  if (getup) {
+    const toml::node* lay_down = table.get("lay_down");
+    if (lay_down == nullptr) reader.fail(&table, "fitness.lay_down", "kind = \"getup\" needs the lay-down motion's file");
+    fitness.lay_down = read_lay_down(reader, *lay_down, base_dir);
+    fitness.lay_down_perturb_deg = reader.number_in(table, "fitness", "lay_down_perturb_deg", 0.0);
+    if (fitness.lay_down_perturb_deg < 0.0 || fitness.lay_down_perturb_deg > 45.0) {
+      reader.fail(table.get("lay_down_perturb_deg"), "fitness.lay_down_perturb_deg", "must lie in [0, 45] deg");
+    }
   }
   if (turn) {
     if (!table.contains("turn_direction")) reader.fail(&table, "fitness.turn_direction", "kind = \"turn\" needs \"left\" or \"right\"");
@@ -171,7 +196,12 @@ GaitFile read_file(const Reader& reader, const toml::table& root, const std::fil
   if (const toml::node* control = root.get("control")) {
     file.control = read_control(reader, reader.table_of(*control, "control"));
   }
-  if (const toml::node* fitness = root.get("fitness")) file.fitness = read_fitness(reader, reader.table_of(*fitness, "fitness"));
+  if (const toml::node* fitness = root.get("fitness")) {
+    file.fitness = read_fitness(reader, reader.table_of(*fitness, "fitness"), base_dir);
+  }
+  if (file.fitness.kind == FitnessKind::getup && !file.motion) {
+    reader.fail(root.get("fitness"), "fitness.kind", "kind = \"getup\" plays a finite motion: the file needs a keyframe family's [genes] or [[keyframe]] tables");
+  }
   return file;
 }
 

@@ -131,6 +131,9 @@ int main(int argc, char** argv) {
     config.gait.trial.length_s = *trial_s;
     config.run_length_s = *trial_s;
   }
+  if (config.gait.fitness.kind == FitnessKind::getup && !config.use_trainer) {
+    return fail("[fitness] kind = \"getup\" is a scored trial: it needs --monitor-port (placement and ground truth)");
+  }
   if (!fitness_out.empty() && !config.use_trainer && !config.run_length_s) {
     return fail("--fitness-out needs a trial end: give --monitor-port (a scored trial) or --trial SECONDS");
   }
@@ -154,7 +157,13 @@ int main(int argc, char** argv) {
 
   const TrialOutcome outcome = trial.outcome();
   const std::string fell = outcome.fell ? fmt::format(", fell at {:.2f} s", outcome.fell_at_s) : std::string();
-  if (config.gait.fitness.kind == FitnessKind::turn) {
+  if (const std::optional<GetupOutcome>& getup = outcome.getup) {
+    spdlog::info("trial done: fitness {:.4f}; lying on the {} ({}), {} (uprightness {:.2f} at most, {:.2f} at the end)",
+                 outcome.fitness, to_string(getup->lying), getup->lay_still ? "still" : "still moving at the settle timeout",
+                 getup->got_up ? fmt::format("got up in {:.2f} s", getup->getup_time_s)
+                               : fmt::format("did not get up within {:.1f} s", getup->limit_s),
+                 getup->uprightness_max, getup->uprightness_end);
+  } else if (config.gait.fitness.kind == FitnessKind::turn) {
     spdlog::info("trial done: fitness {:.4f}; turned {:.1f} deg at {:.2f} deg/s (positive: left), {:.3f} m from the start at most{}",
                  outcome.fitness, outcome.heading_drift_deg, outcome.turn_rate_deg_s, outcome.position_drift_max_m, fell);
   } else {

@@ -50,6 +50,7 @@ std::string_view to_string(Phase phase) {
     case Phase::awaiting_play_mode: return "await-play";
     case Phase::ramp: return "ramp";
     case Phase::gait: return "gait";
+    case Phase::getup: return "getup";
     case Phase::done: return "done";
   }
   return "?";
@@ -186,7 +187,11 @@ Status Trial::advance(CycleOutput& out) {
         return success();
       }
       placed_at_s_ = now_s_;
-      start_motion();
+      if (config_.gait.fitness.kind == FitnessKind::getup) {
+        start_getup(out);
+      } else {
+        start_motion();
+      }
       return success();
     }
     case Phase::awaiting_play_mode:
@@ -220,10 +225,31 @@ Status Trial::advance(CycleOutput& out) {
       if (fallen() || (length && gait_time_s_ + 1e-9 >= *length)) finish();
       return success();
     }
+    case Phase::getup:
+      if (truth_.robot) getup_->update(now_s_, measured_deg_, *truth_.robot);
+      if (getup_->done()) finish();
+      return success();
     case Phase::done:
       return success();
   }
   return success();
+}
+
+void Trial::start_getup(CycleOutput& out) {
+  const FitnessSettings& fitness = config_.gait.fitness;
+  getup_.emplace(perturbed(*fitness.lay_down, fitness.lay_down_perturb_deg, config_.gait.trial.seed), *config_.gait.motion,
+                 config_.gait.trial.length_s, config_.robot_type);
+  getup_->start(now_s_, measured_deg_);
+  phase_ = Phase::getup;
+  phase_started_at_ = percepts_;
+  set_play_on(out);
+}
+
+void Trial::set_play_on(CycleOutput& out) const {
+  out.trainer_frames.push_back(trainer_frame(protocol::SetPlayMode{"PlayOn"}));
+  protocol::SetBall ball;
+  ball.pos_m = std::array<double, 3>{config_.gait.trial.ball_x_m, config_.gait.trial.ball_y_m, kBallRadiusM};
+  out.trainer_frames.push_back(trainer_frame(ball));
 }
 
 void Trial::start_motion() {
@@ -244,12 +270,7 @@ void Trial::start_gait(CycleOutput& out) {
     gait_start_torso_m_ = truth_.robot->torso_m;
     path_.emplace(truth_.robot->torso_m, heading_deg(truth_.robot->torso_rotation));
   }
-  if (config_.use_trainer) {
-    out.trainer_frames.push_back(trainer_frame(protocol::SetPlayMode{"PlayOn"}));
-    protocol::SetBall ball;
-    ball.pos_m = std::array<double, 3>{config_.gait.trial.ball_x_m, config_.gait.trial.ball_y_m, kBallRadiusM};
-    out.trainer_frames.push_back(trainer_frame(ball));
-  }
+  if (config_.use_trainer) set_play_on(out);
 }
 
 bool Trial::fallen() const {
@@ -267,7 +288,8 @@ void Trial::finish() {
 }
 
 double Trial::trial_time_s() const {
-  return phase_ == Phase::ramp || phase_ == Phase::gait || phase_ == Phase::done ? now_s_ - placed_at_s_ : -1.0;
+  const bool placed = phase_ == Phase::ramp || phase_ == Phase::gait || phase_ == Phase::getup || phase_ == Phase::done;
+  return placed ? now_s_ - placed_at_s_ : -1.0;
 }
 
 TrialOutcome Trial::outcome() const {
@@ -300,17 +322,23 @@ TrialOutcome Trial::outcome() const {
     result.position_drift_max_m = result.turn_rate_deg_s = kNaN;
   }
   result.support_margin_min_m = support_margin_min_m_;
+  if (getup_) result.getup = getup_->result();
   result.fitness = trial_fitness(result, config_.gait.fitness, config_.gait.trial.fall_penalty);
   return result;
 }
 
 void Trial::compose(CycleOutput& out) {
-  has_target_ = plan_.has_value() && (phase_ == Phase::ramp || phase_ == Phase::gait);
+  has_target_ = (plan_.has_value() && (phase_ == Phase::ramp || phase_ == Phase::gait)) || phase_ == Phase::getup;
   if (has_target_) {
-    const double t = now_s_ - motion_started_at_s_ + gait_clock_shift_s_;
     JointAngles after{};
-    plan_->targets_deg(t + kCycleS, target_deg_);
-    plan_->targets_deg(t + 2 * kCycleS, after);
+    if (phase_ == Phase::getup) {
+      getup_->targets_deg(now_s_ + kCycleS, target_deg_);
+      getup_->targets_deg(now_s_ + 2 * kCycleS, after);
+    } else {
+      const double t = now_s_ - motion_started_at_s_ + gait_clock_shift_s_;
+      plan_->targets_deg(t + kCycleS, target_deg_);
+      plan_->targets_deg(t + 2 * kCycleS, after);
+    }
     if (phase_ == Phase::gait) {
       // The latest rates shift both targets alike: the trajectory's feed-forward stays, the P term follows.
       add_gyro_feedback(config_.gait.feedback, gyro_deg_s_, target_deg_);

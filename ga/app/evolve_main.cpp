@@ -51,6 +51,10 @@ Status create_run_folder(const Options& options, const RunConfig& config, const 
     std::filesystem::copy_file(config.family_file, folder.family(), error);
     if (error) return Error{"cannot copy " + config.family_file.string() + ": " + error.message()};
   }
+  if (const auto lay_down = config.fitness["lay_down"].value<std::string>()) {
+    std::filesystem::copy_file(*lay_down, folder.lay_down(), error);
+    if (error) return Error{"cannot copy the lay-down motion " + *lay_down + ": " + error.message()};
+  }
   return write_file_atomically(folder.overrides(), overrides_to_toml(options.overrides));
 }
 
@@ -113,6 +117,7 @@ int main(int argc, char** argv) {
   const bool own_family = std::filesystem::exists(folder.family());
   auto run_config = load_run_config(folder.config(), own_family ? std::optional(folder.family()) : std::nullopt);
   if (!run_config) return fail(run_config.error().message());
+  if (std::filesystem::exists(folder.lay_down())) run_config->fitness.insert_or_assign("lay_down", folder.lay_down().string());
   if (Status s = apply_overrides(*run_config, options.overrides); !s) return fail(s.error().message());
 
   // Evaluations run inside their own folders: a relative program path means from here.

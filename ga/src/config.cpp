@@ -181,7 +181,8 @@ Status read_fitness(const ConfigReader& reader, const toml::table& fitness, RunC
   // The agent defines these (agent/README.md); the run checks them before its first trial.
   if (Status s = reader.only_known(fitness, "fitness",
                                    {"kind", "heading_drift_weight_per_rad", "lateral_deviation_weight_per_m",
-                                    "support_margin_weight_per_m", "turn_direction", "position_drift_weight_per_m"});
+                                    "support_margin_weight_per_m", "turn_direction", "position_drift_weight_per_m",
+                                    "lay_down", "lay_down_perturb_deg"});
       !s) {
     return s;
   }
@@ -189,7 +190,8 @@ Status read_fitness(const ConfigReader& reader, const toml::table& fitness, RunC
   std::string direction;
   double weight = 0;
   Status steps[] = {
-      reader.choice(fitness, "fitness", "kind", {"walk", "turn"}, kind),
+      reader.choice(fitness, "fitness", "kind", {"walk", "turn", "getup"}, kind),
+      reader.number(fitness, "fitness", "lay_down_perturb_deg", weight, 0, 45),
       reader.number(fitness, "fitness", "heading_drift_weight_per_rad", weight, 0, 1e9),
       reader.number(fitness, "fitness", "lateral_deviation_weight_per_m", weight, 0, 1e9),
       reader.number(fitness, "fitness", "support_margin_weight_per_m", weight, 0, 1e9),
@@ -201,6 +203,10 @@ Status read_fitness(const ConfigReader& reader, const toml::table& fitness, RunC
   }
   if (kind == "turn" && direction.empty()) {
     return reader.at(fitness.source(), "fitness.turn_direction", "kind = \"turn\" needs \"left\" or \"right\"");
+  }
+  const toml::node* lay_down = fitness.get("lay_down");
+  if (kind == "getup" && !(lay_down && lay_down->is_string())) {
+    return reader.at(fitness.source(), "fitness.lay_down", "kind = \"getup\" needs the lay-down motion's file (a string)");
   }
   config.fitness = fitness;
   return success();
@@ -364,6 +370,11 @@ Expected<RunConfig> parse_run_config(std::string_view text, std::string_view sou
     if (*table) {
       if (Status s = section.read(reader, **table, config); !s) return s.error();
     }
+  }
+  // Every params file lies in the run folder: the lay-down motion is named from the config's folder.
+  if (const toml::node* lay_down = config.fitness.get("lay_down")) {
+    const std::filesystem::path file(lay_down->value_or(std::string{}));
+    if (file.is_relative()) config.fitness.insert_or_assign("lay_down", std::filesystem::absolute(base_dir / file).lexically_normal().string());
   }
   if (config.validation.gaits > 0) {
     if (auto trials = validation_trials(config.validation, config.trial, config.seed); !trials) {

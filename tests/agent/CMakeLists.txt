@@ -12,6 +12,7 @@ gaitforge_add_test(agent_tests
     motion_plan_test.cpp
     motion_player_test.cpp
     keyframe_family_test.cpp
+    getup_test.cpp
     joint_controller_test.cpp
     fitness_test.cpp
     ground_truth_test.cpp

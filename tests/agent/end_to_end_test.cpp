@@ -95,6 +95,22 @@ class AgentEndToEnd : public ::testing::Test {
     return slurp(dir_ / "fitness.toml");
   }
 
+  // A get-up trial after configs/motions/lay-down-<side>.toml whose get-up motion only holds the
+  // arms: the robot must lie still on that side and stay down.
+  void expect_lying_still_after(const std::string& side) {
+    const fs::path lay_down = fs::path(GAITFORGE_SOURCE_DIR) / "configs" / "motions" / ("lay-down-" + side + ".toml");
+    std::ofstream(dir_ / "hold.toml") << "[[keyframe]]\nduration_s = 0.2\njoints = { lae1 = -90, rae1 = -90 }\n"
+                                      << "[trial]\nlength_s = 1.0\nstart = [0.0, 0.0, 0.0]\nball = [5.0, 5.0]\n"
+                                      << "[fitness]\nkind = \"getup\"\nlay_down = \"" << lay_down.string() << "\"\n";
+    ASSERT_EQ(run_agent(dir_ / "hold.toml"), 0) << slurp(dir_ / "agent.err");
+    const toml::table f = fitness();
+    EXPECT_EQ(f["lying_side"].value<std::string>(), side);
+    EXPECT_EQ(f["lay_still"].value<bool>(), true);
+    EXPECT_EQ(f["got_up"].value<bool>(), false);
+    EXPECT_LT(*f["uprightness_max"].value<double>(), 0.3);
+    EXPECT_LT(*f["getup_started_at_s"].value<double>(), 3.0);  // lay-down 1.2 s, then 0.5 s lying still
+  }
+
   fs::path dir_;
   Child server_;
   Child agent_;
@@ -217,6 +233,9 @@ TEST_F(AgentEndToEnd, ATurnTrialScoresItsTurnRateDriftAndFall) {
   EXPECT_GE(drift_m, *f["distance_m"].value<double>());
   EXPECT_NEAR(*f["fitness"].value<double>(), -rate_deg_s * 3.141592653589793 / 180.0 + 1.0 * drift_m, 1e-9);
 }
+
+TEST_F(AgentEndToEnd, TheFrontLayDownMotionLaysTheRobotStillOnItsFront) { expect_lying_still_after("front"); }
+TEST_F(AgentEndToEnd, TheBackLayDownMotionLaysTheRobotStillOnItsBack) { expect_lying_still_after("back"); }
 
 TEST_F(AgentEndToEnd, SameSeedSameTrial) {
   ASSERT_EQ(run_agent(kGaits / "crouch-sway.toml"), 0) << slurp(dir_ / "agent.err");

@@ -54,7 +54,7 @@ TEST(AgentWalkFitness, TheFitnessTableNamesAKnownKindAndNonNegativeWeights) {
   EXPECT_EQ(ok->fitness.lateral_deviation_weight_per_m, 1.5);
   const Expected<GaitFile> dance = parse_gait_file(genes + "[fitness]\nkind = \"dance\"\n", "p.toml");
   ASSERT_FALSE(dance.ok());
-  EXPECT_EQ(dance.error().message(), "p.toml:22: fitness.kind: unknown kind (known: walk, turn)");
+  EXPECT_EQ(dance.error().message(), "p.toml:22: fitness.kind: unknown kind (known: walk, turn, getup)");
   const Expected<GaitFile> negative = parse_gait_file(genes + "[fitness]\nheading_drift_weight_per_rad = -1\n", "p.toml");
   ASSERT_FALSE(negative.ok());
   EXPECT_EQ(negative.error().message(), "p.toml:22: fitness.heading_drift_weight_per_rad: must be >= 0");

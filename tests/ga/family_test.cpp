@@ -171,7 +171,7 @@ TEST(ga_family, AConfigGivesEitherAFamilyOrGenes) {
   auto weight = parse_run_config("family = \"../families/paper-19.toml\"\n[trial]\nlength_s = 1.0\n[fitness]\nkind = \"dance\"\n",
                                  "c.toml", std::filesystem::path(GAITFORGE_SOURCE_DIR) / "configs" / "ga");
   ASSERT_FALSE(weight.ok());
-  EXPECT_EQ(weight.error().message(), "c.toml:5:8: key 'fitness.kind': must be one of: walk, turn");
+  EXPECT_EQ(weight.error().message(), "c.toml:5:8: key 'fitness.kind': must be one of: walk, turn, getup");
 }
 
 TEST(ga_family, ATurnFitnessNamesItsDirection) {
@@ -188,6 +188,22 @@ TEST(ga_family, ATurnFitnessNamesItsDirection) {
   EXPECT_EQ(turn->family->name, "turn-25");
   EXPECT_EQ(turn->genes.size(), 25u);
   EXPECT_EQ(turn->fitness["turn_direction"].value<std::string>(), "left");
+}
+
+TEST(ga_family, AGetupFitnessNamesItsLayDownMotionFromTheConfigsFolder) {
+  const std::filesystem::path base = std::filesystem::path(GAITFORGE_SOURCE_DIR) / "configs" / "ga";
+  const std::string head = "family = \"../families/turn-25.toml\"\n[trial]\nlength_s = 1.0\n[fitness]\nkind = \"getup\"\n";
+  auto unnamed = parse_run_config(head, "c.toml", base);
+  ASSERT_FALSE(unnamed.ok());
+  EXPECT_EQ(unnamed.error().message(), "c.toml:4:1: key 'fitness.lay_down': kind = \"getup\" needs the lay-down motion's file (a string)");
+  auto named = parse_run_config(head + "lay_down = \"../motions/lay-down-front.toml\"\nlay_down_perturb_deg = 5\n", "c.toml", base);
+  ASSERT_TRUE(named.ok()) << named.error().message();
+  const std::filesystem::path lay_down(*named->fitness["lay_down"].value<std::string>());
+  EXPECT_TRUE(lay_down.is_absolute());
+  EXPECT_EQ(lay_down, std::filesystem::absolute(base / "../motions/lay-down-front.toml").lexically_normal());
+  auto too_much = parse_run_config(head + "lay_down = \"x.toml\"\nlay_down_perturb_deg = 50\n", "c.toml", base);
+  ASSERT_FALSE(too_much.ok());
+  EXPECT_NE(too_much.error().message().find("fitness.lay_down_perturb_deg"), std::string::npos) << too_much.error().message();
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 
 #include <Eigen/Core>
 
+#include "gaitforge/agent/keyframe_motion.hpp"
+#include "gaitforge/agent/posture.hpp"
 #include "gaitforge/error/expected.hpp"
 
 namespace gaitforge::agent {
@@ -37,8 +39,8 @@ bool has_fallen(const Eigen::Vector3d& torso_up_axis, double torso_height_m);
 bool is_tilted_over(const Eigen::Vector3d& torso_up_axis);
 
 // What a trial scores (the params file's [fitness] kind): walking (the paper's, with optional
-// straightness terms) or turning on the spot toward a commanded side.
-enum class FitnessKind { walk, turn };
+// straightness terms), turning on the spot toward a commanded side, or getting up from lying.
+enum class FitnessKind { walk, turn, getup };
 std::optional<FitnessKind> fitness_kind_by_name(std::string_view name);
 std::string fitness_kind_names();  // "walk, ..." for error messages
 
@@ -46,7 +48,8 @@ std::string fitness_kind_names();  // "walk, ..." for error messages
 enum class TurnDirection { left, right };
 
 // [fitness]: the kind and its weights. Kind walk: all weights 0 is the paper's fitness. Kind turn:
-// the direction and the position drift's weight.
+// the direction and the position drift's weight. Kind getup: the lay-down motion (lay_down, a
+// motion file) and how much its targets are perturbed, drawn from the trial's seed.
 struct FitnessSettings {
   FitnessKind kind = FitnessKind::walk;
   double heading_drift_weight_per_rad = 0.0;    // times the largest |heading drift| during the gait
@@ -54,6 +57,20 @@ struct FitnessSettings {
   double support_margin_weight_per_m = 0.0;     // times how far the ZMP left the support polygon at worst
   TurnDirection turn_direction = TurnDirection::left;
   double position_drift_weight_per_m = 1.0;     // turn: times the largest distance from the gait's start
+  std::optional<KeyframeMotion> lay_down{};     // getup: played before the get-up (required)
+  double lay_down_perturb_deg = 0.0;            // getup: uniform +- on every lay-down target
+};
+
+// A get-up trial's result (getup_sequence.hpp; definitions in posture.hpp).
+struct GetupOutcome {
+  bool got_up = false;
+  double getup_time_s = -1.0;       // get-up start -> upright, the start of the 2 s of standing still; -1: never
+  double limit_s = 0.0;             // seconds the get-up had (the trial's length_s)
+  LyingSide lying = LyingSide::not_lying;  // when the get-up began
+  bool lay_still = false;           // false: the get-up began at the settle timeout
+  double getup_started_s = -1.0;    // seconds after the placement
+  double uprightness_max = 0.0;     // during the get-up
+  double uprightness_end = 0.0;
 };
 
 struct TrialOutcome {
@@ -76,6 +93,7 @@ struct TrialOutcome {
   // The smallest signed distance of the ZMP to the support polygon over the gait (trial.hpp,
   // zmp_filter.hpp); negative when the ZMP left it. NaN when no gait row had both.
   double support_margin_min_m = std::numeric_limits<double>::quiet_NaN();
+  std::optional<GetupOutcome> getup;  // kind getup only
 };
 
 double paper_fitness(double d_ball_m, double theta_rad_s, bool fell, double fall_penalty);
@@ -84,6 +102,10 @@ double walk_fitness(const TrialOutcome& outcome, const FitnessSettings& settings
 // Lower is better: -(turn rate toward the commanded side, rad/s) + the position drift's weight x
 // position_drift_max_m (+ fall_penalty if fell).
 double turn_fitness(const TrialOutcome& outcome, const FitnessSettings& settings, double fall_penalty);
+// Lower is better: getup_time_s when it got up; else limit_s + fall_penalty x (1 - the mean of
+// uprightness_max and uprightness_end), so any success beats any failure and a failure that came
+// further up beats one that did not.
+double getup_fitness(const GetupOutcome& getup, double fall_penalty);
 // The fitness of `settings.kind`.
 double trial_fitness(const TrialOutcome& outcome, const FitnessSettings& settings, double fall_penalty);
 

@@ -17,6 +17,7 @@
 #include "gaitforge/agent/agent_program.hpp"
 #include "gaitforge/agent/fitness.hpp"
 #include "gaitforge/agent/gait_file.hpp"
+#include "gaitforge/agent/getup_sequence.hpp"
 #include "gaitforge/agent/heading_control.hpp"
 #include "gaitforge/agent/ground_truth_tracker.hpp"
 #include "gaitforge/agent/joint_controller.hpp"
@@ -40,7 +41,8 @@ struct AgentConfig {
   std::optional<double> run_length_s;
 };
 
-enum class Phase { awaiting_first_percept, awaiting_init, awaiting_body, placing, awaiting_play_mode, ramp, gait, done };
+// getup: a get-up trial's lay-down, settling and get-up (getup_sequence.hpp) instead of ramp and gait.
+enum class Phase { awaiting_first_percept, awaiting_init, awaiting_body, placing, awaiting_play_mode, ramp, gait, getup, done };
 std::string_view to_string(Phase phase);
 
 // Give up on the server after this many percepts without the awaited event (and kInitTimeoutCycles).
@@ -91,6 +93,8 @@ class Trial : public AgentProgram {
   Status advance(CycleOutput& out);
   void start_motion();
   void start_gait(CycleOutput& out);
+  void start_getup(CycleOutput& out);
+  void set_play_on(CycleOutput& out) const;
   bool fallen() const;
   void finish();
   double trial_time_s() const;
@@ -138,6 +142,7 @@ class Trial : public AgentProgram {
   // The smallest support margin of the gait's rows; NaN while no row had one.
   double support_margin_min_m_ = std::numeric_limits<double>::quiet_NaN();
   std::optional<MotionPlan> plan_;
+  std::optional<GetupSequence> getup_;  // kind getup
   double placed_at_s_ = 0.0;       // sim time of the placement (trial time 0)
   double motion_started_at_s_ = 0.0;
   std::optional<Eigen::Vector3d> gait_start_torso_m_;

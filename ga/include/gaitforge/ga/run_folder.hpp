@@ -13,6 +13,8 @@ struct RunFolder {
   std::filesystem::path overrides() const { return root / "overrides.toml"; }
   // The config's gait family as it was when the run began; every params file names this copy.
   std::filesystem::path family() const { return root / "family.toml"; }
+  // A get-up run's lay-down motion ([fitness] lay_down) as it was when the run began; every params file names it.
+  std::filesystem::path lay_down() const { return root / "lay-down.toml"; }
   std::filesystem::path checkpoint() const { return root / "checkpoint.toml"; }
   std::filesystem::path journal() const { return root / "evaluations.csv"; }
   std::filesystem::path generations() const { return root / "generations.csv"; }
