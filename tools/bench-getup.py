@@ -50,7 +50,8 @@ def motion_text(motion):
 
 def getup_params(motion, lay_down, args, seed):
     return (motion_text(motion) +
-            f"\n[trial]\nlength_s = {args.length_s}\nstart = [0.0, 0.0, 0.0]\nball = [5.0, 5.0]\nseed = {seed}\n"
+            f"\n[trial]\nlength_s = {args.length_s}\nstart = [{args.start[0]}, {args.start[1]}, {args.start[2]}]\n"
+            f"ball = [{args.start[0] + 5.0}, {args.start[1] + 5.0}]\nseed = {seed}\n"
             f'\n[fitness]\nkind = "getup"\nlay_down = "{lay_down.resolve()}"\nlay_down_perturb_deg = {args.perturb_deg}\n')
 
 
@@ -85,6 +86,8 @@ def main():
     parser.add_argument("--poses", type=int, default=20, help="lying poses per side (default 20)")
     parser.add_argument("--perturb-deg", type=float, default=10.0, help="largest change of a lay-down target (default 10)")
     parser.add_argument("--seed", type=int, default=1, help="trial seed of the first pose; pose i uses seed + i")
+    # Not the centre spot: rcssserver3d 0.7.3 did not carry out a trainer move there in 4 of 4 tries; (-5, 0) it did.
+    parser.add_argument("--start", type=float, nargs=3, default=[-5.0, 0.0, 0.0], metavar=("X", "Y", "YAW_DEG"))
     parser.add_argument("--length-s", type=float, default=8.0, help="seconds the get-up may take, standing still included")
     parser.add_argument("--min-success", type=float, default=0.9, help="lowest share of poses got up from (default 0.9)")
     parser.add_argument("--max-time-s", type=float, default=5.0, help="longest get-up allowed (default 5 s)")

@@ -234,6 +234,24 @@ TEST_F(AgentEndToEnd, ATurnTrialScoresItsTurnRateDriftAndFall) {
   EXPECT_NEAR(*f["fitness"].value<double>(), -rate_deg_s * 3.141592653589793 / 180.0 + 1.0 * drift_m, 1e-9);
 }
 
+// The shipped get-up motions, each from its nominal lying pose (tools/bench-getup.py varies it).
+TEST_F(AgentEndToEnd, TheShippedGetupMotionGetsUpFromTheBack) {
+  ASSERT_EQ(run_agent(fs::path(GAITFORGE_SOURCE_DIR) / "configs" / "motions" / "getup-back.toml"), 0) << slurp(dir_ / "agent.err");
+  const toml::table f = fitness();
+  EXPECT_EQ(f["lying_side"].value<std::string>(), "back");
+  EXPECT_EQ(f["got_up"].value<bool>(), true);
+  EXPECT_LT(*f["getup_time_s"].value<double>(), 5.0);  // 4.24 s when it was shipped
+  EXPECT_GT(*f["uprightness_end"].value<double>(), 0.95);
+}
+
+TEST_F(AgentEndToEnd, TheShippedGetupMotionGetsUpFromTheFront) {
+  ASSERT_EQ(run_agent(fs::path(GAITFORGE_SOURCE_DIR) / "configs" / "motions" / "getup-front.toml"), 0) << slurp(dir_ / "agent.err");
+  const toml::table f = fitness();
+  EXPECT_EQ(f["lying_side"].value<std::string>(), "front");
+  EXPECT_EQ(f["got_up"].value<bool>(), true);
+  EXPECT_LT(*f["getup_time_s"].value<double>(), 7.0);  // 6.12 s when it was shipped
+}
+
 TEST_F(AgentEndToEnd, TheFrontLayDownMotionLaysTheRobotStillOnItsFront) { expect_lying_still_after("front"); }
 TEST_F(AgentEndToEnd, TheBackLayDownMotionLaysTheRobotStillOnItsBack) { expect_lying_still_after("back"); }
 
