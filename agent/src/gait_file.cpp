@@ -73,12 +73,20 @@ ControlSettings read_control(const Reader& reader, const toml::table& table) {
   return control;
 }
 
-// The lay-down motion of a get-up trial: a motion file, relative to the folder of the file that names it.
-KeyframeMotion read_lay_down(const Reader& reader, const toml::node& node, const std::filesystem::path& base_dir) {
+// A file named by a key is read relative to the folder of the file that names it.
+std::filesystem::path read_relative_path(const Reader& reader, const toml::node& node, std::string_view key,
+                                         std::string_view expected, const std::filesystem::path& base_dir) {
   const std::optional<std::string> path = node.value_exact<std::string>();
-  if (!path) reader.fail(&node, "fitness.lay_down", "expected the path of a motion file (string)");
+  if (!path) reader.fail(&node, key, expected);
   std::filesystem::path file(*path);
   if (file.is_relative()) file = base_dir / file;
+  return file;
+}
+
+// The lay-down motion of a get-up trial: a motion file.
+KeyframeMotion read_lay_down(const Reader& reader, const toml::node& node, const std::filesystem::path& base_dir) {
+  const std::filesystem::path file =
+      read_relative_path(reader, node, "fitness.lay_down", "expected the path of a motion file (string)", base_dir);
   Expected<GaitFile> motion = load_gait_file(file);
   if (!motion.ok()) reader.fail(&node, "fitness.lay_down", motion.error().message());
   if (!motion->motion) reader.fail(&node, "fitness.lay_down", fmt::format("{} holds a gait, not a finite motion", file.string()));
@@ -140,12 +148,9 @@ FitnessSettings read_fitness(const Reader& reader, const toml::table& table, con
   return fitness;
 }
 
-// `family = "path"` is read relative to the folder of the file that names it.
+// `family = "path"`.
 GaitFamily read_family_key(const Reader& reader, const toml::node& node, const std::filesystem::path& base_dir) {
-  const std::optional<std::string> path = node.value_exact<std::string>();
-  if (!path) reader.fail(&node, "family", "expected a path (string)");
-  std::filesystem::path file(*path);
-  if (file.is_relative()) file = base_dir / file;
+  const std::filesystem::path file = read_relative_path(reader, node, "family", "expected a path (string)", base_dir);
   Expected<GaitFamily> family = load_gait_family(file);
   if (!family.ok()) reader.fail(&node, "family", family.error().message());
   return std::move(*family);
