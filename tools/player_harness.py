@@ -108,6 +108,8 @@ def start_agent(args, port, unum, beam, sync, log):
                "--type", str(robot_type(unum)), "--beam", *(f"{v:g}" for v in beam)]
     if args.player:
         command += ["--player", args.player]
+    if args.gait:
+        command += ["--gait", args.gait]
     if args.verbose_agents:
         command.append("-v")
     if sync:
@@ -154,30 +156,53 @@ def reach_one(args, start, log):
         watch.send(f"(ball (pos {BALL[0]} {BALL[1]} 0.042) (vel 0 0 0))")
         wait_frames(watch, 25)
         watch.send("(playMode PlayOn)")
-        start_t = None
+        start_t = start_xy = reached_t = None
         fell = False
         closest_m = math.inf
+        veer_m = 0.0
+        result = {"start": start}
         while True:
             frame = watch.next()
             robot = own_robot(frame, 1)
             if frame["pm"] != "PlayOn" or robot is None or "ball" not in frame:
                 continue
+            torso, ball = robot["torso"], frame["ball"]
             if start_t is None:
-                start_t = frame["t"]
-            fell = fell or robot["fallen"]
-            gap = math.hypot(robot["torso"][0] - frame["ball"][0], robot["torso"][1] - frame["ball"][1])
+                start_t, start_xy = frame["t"], (torso[0], torso[1])
             elapsed = frame["t"] - start_t
-            closest_m = min(closest_m, gap)
-            if gap <= REACH_M:
-                return {"start": start, "time_s": round(elapsed, 3), "fell": fell}
-            if elapsed >= args.timeout_s:
-                return {"start": start, "time_s": None, "fell": fell, "closest_m": round(closest_m, 3)}
+            gap = math.hypot(torso[0] - ball[0], torso[1] - ball[1])
+            if reached_t is None:
+                fell = fell or robot["fallen"]
+                closest_m = min(closest_m, gap)
+                veer_m = max(veer_m, off_line_m(start_xy, ball, torso))
+                if gap <= REACH_M:
+                    reached_t = frame["t"]
+                    result.update(time_s=round(elapsed, 3), fell=fell, veer_m=round(veer_m, 3))
+                    if args.hold_s <= 0:
+                        return result
+                    result.update(fell_after=False, farthest_after_m=round(gap, 3))
+                elif elapsed >= args.timeout_s:
+                    return {**result, "time_s": None, "fell": fell, "closest_m": round(closest_m, 3), "veer_m": round(veer_m, 3)}
+            else:  # reached: does it stop there and stay up?
+                result["fell_after"] = result["fell_after"] or robot["fallen"]
+                result["farthest_after_m"] = round(max(result["farthest_after_m"], gap), 3)
+                if frame["t"] - reached_t >= args.hold_s:
+                    return result
     finally:
         for process in (agent, server):
             if process is not None:
                 stop(process)
         if watch is not None:
             watch.stop()
+
+
+def off_line_m(start_xy, ball_xy, point_xy):
+    """How far `point_xy` is from the straight line from `start_xy` to the ball: the walk's veer."""
+    dx, dy = ball_xy[0] - start_xy[0], ball_xy[1] - start_xy[1]
+    length = math.hypot(dx, dy)
+    if length == 0.0:
+        return 0.0
+    return abs(dx * (point_xy[1] - start_xy[1]) - dy * (point_xy[0] - start_xy[0])) / length
 
 
 def reach(args):
@@ -188,8 +213,11 @@ def reach(args):
             result = reach_one(args, start, log)
             results.append(result)
             shown = f"{result['time_s']:.2f} s" if result["time_s"] is not None else f"not within {args.timeout_s:g} s (closest {result['closest_m']} m)"
+            if "fell_after" in result:
+                shown += (f"; then {'fell' if result['fell_after'] else 'stayed up'}, at most {result['farthest_after_m']} m "
+                          f"from the ball over {args.hold_s:g} s")
             print(f"start {start[0]:.1f} m at {start[1]:+.0f} deg, facing {start[2]:+.0f} deg off the ball: {shown}"
-                  f"{', fell' if result['fell'] else ''}", flush=True)
+                  f"{', fell' if result['fell'] else ''}; off the straight line at most {result['veer_m']} m", flush=True)
     times = [r["time_s"] if r["time_s"] is not None else math.inf for r in results]
     summary = {"median_s": statistics.median(times), "worst_s": max(times), "starts": results,
                "server": args.server_command or "gaitforge-server", "seed": args.seed}
@@ -273,11 +301,14 @@ def main():
     parser.add_argument("what", choices=["reach", "game"])
     parser.add_argument("--bin", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "bin"))
     parser.add_argument("--player", help="player file (default: the agent's configs/player/default.toml)")
+    parser.add_argument("--gait", help="the players' walk instead of the player file's (the agent's --gait)")
     parser.add_argument("--seed", type=int, default=1, help="our server's seed (vision noise, beam noise)")
     parser.add_argument("--timeout-s", type=float, default=60.0, help="reach: give up on a start after this much game time")
     parser.add_argument("--start", action="append", metavar="D,DIR,FACING",
                         help="reach: this start instead of the listed ones (repeatable): distance m, direction of the "
                              "robot from the ball deg, heading off facing the ball deg")
+    parser.add_argument("--hold-s", type=float, default=0.0,
+                        help="reach: after reaching the ball, watch this much game time more (does it stop and stay up?)")
     parser.add_argument("--require", action="store_true", help="reach: exit 1 unless every start reached the ball")
     parser.add_argument("--game-s", type=float, default=120.0, help="game: seconds of real time after kick-off")
     parser.add_argument("--server-command", help="start this server instead of ours (agent port 3100, monitor 3200)")

@@ -13,7 +13,11 @@ void BodyMotion::start(const GaitFile* gait, double now_s, double ramp_s, const 
   plan_.emplace(gait != nullptr ? gait->gait : FourierGait{1.0, {}}, ramp_s, measured_deg);
   started_at_s_ = now_s;
   fade_from_s_.reset();
+  heading_ = HeadingControl(gait != nullptr ? gait->heading : HeadingControlSettings{});
+  heading_.reset();
 }
+
+void BodyMotion::update(double yaw_rate_deg_s, double dt_s) { heading_.update(yaw_rate_deg_s, dt_s); }
 
 void BodyMotion::fade_out(double now_s, double fade_s) {
   if (gait_ == nullptr || fade_from_s_) return;
@@ -29,6 +33,8 @@ void BodyMotion::targets_deg(double now_s, double cycle_s, const Eigen::Vector3d
   if (gait_ != nullptr && t >= plan_->ramp_s()) {
     add_gyro_feedback(gait_->feedback, gyro_deg_s, next_deg);
     add_gyro_feedback(gait_->feedback, gyro_deg_s, after_deg);
+    heading_.add_steering(next_deg);
+    heading_.add_steering(after_deg);
   }
   if (!fade_from_s_) return;
   auto fade = [&](double time_s, JointAngles& targets) {

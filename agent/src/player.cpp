@@ -101,6 +101,7 @@ void Player::read_percept(CycleOutput& out) {
     smoothed_acc_ += kAccSmoothing * (acc - smoothed_acc_);
   }
   ball_.turn(gyro_deg_s_.z(), dt_s);
+  if (body_.started()) body_.update(gyro_deg_s_.z(), dt_s);
   if (percept_.vision) {
     ball_.see(*percept_.vision, measured_deg_[nao::index(nao::JointId::neck_yaw)],
               measured_deg_[nao::index(nao::JointId::head_pitch)], now_s_);
@@ -194,6 +195,10 @@ void Player::play() {
     return;
   }
   approach(*ball_.latest());
+  // Walking: head for the ball. Its bearing plus the heading estimate is the ball's direction in
+  // the estimate's frame; between sightings the gyro turns both alike, so the command holds
+  // until a sighting re-aims it.
+  if (state_ == PlayerState::walking) body_.heading().command_heading_deg(body_.heading().heading_estimate_deg() + ball_.latest()->bearing_deg);
 }
 
 void Player::approach(const BallEstimate& ball) {
@@ -262,16 +267,14 @@ void Player::enter(PlayerState state) {
     case PlayerState::turning_left: body_.start(&config_.file.turn_left, now_s_, config_.file.turn_left.trial.ramp_s, measured_deg_); break;
     case PlayerState::turning_right: body_.start(&config_.file.turn_right, now_s_, config_.file.turn_right.trial.ramp_s, measured_deg_); break;
     case PlayerState::walking: body_.start(&config_.file.walk, now_s_, config_.file.walk.trial.ramp_s, measured_deg_); break;
-    case PlayerState::fallen: upright_since_s_.reset(); break;
+    case PlayerState::fallen:
+      upright_since_s_.reset();
+      spdlog::debug("fell toward the {} (accelerometer {:.1f} {:.1f} {:.1f} m/s^2)", smoothed_acc_.y() < 0.0 ? "front" : "back",
+                    smoothed_acc_.x(), smoothed_acc_.y(), smoothed_acc_.z());
+      break;
     case PlayerState::getting_up: break;
     default: break;
   }
-}
-
-double Player::steering_deg() const {
-  const ApproachSettings& a = config_.file.approach;
-  if (!ball_.latest()) return 0.0;
-  return std::clamp(a.steer_gain_deg_per_deg * ball_.latest()->bearing_deg, -a.steer_max_deg, a.steer_max_deg);
 }
 
 bool Player::tilted_over() const { return is_tilted_over(smoothed_acc_); }
@@ -287,10 +290,7 @@ void Player::compose(CycleOutput& out) {
   } else if (moving) {
     JointAngles next{}, after{};
     body_.targets_deg(now_s_, kCycleS, gyro_deg_s_, next, after);
-    const double steer_deg = state_ == PlayerState::walking ? steering_deg() : 0.0;
     for (JointAngles* targets : {&next, &after}) {
-      // Negative hip yaw-pitch turns that leg's toes outward: the left leg's turns the walk left.
-      (*targets)[nao::index(steer_deg > 0.0 ? nao::JointId::l_hip_yaw_pitch : nao::JointId::r_hip_yaw_pitch)] -= std::abs(steer_deg);
       (*targets)[nao::index(nao::JointId::neck_yaw)] = head_.neck_yaw_deg();
       (*targets)[nao::index(nao::JointId::head_pitch)] = head_.head_pitch_deg();
     }

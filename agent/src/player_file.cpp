@@ -65,8 +65,7 @@ Expected<PlayerFile> load_player_file(const std::filesystem::path& path) {
 
     const toml::table& approach = table_in(reader, root, "approach");
     reader.only_keys(approach, "approach",
-                     {"stop_distance_m", "restart_distance_m", "walk_within_deg", "turn_beyond_deg", "lost_after_s", "switch_ramp_s",
-                      "steer_gain_deg_per_deg", "steer_max_deg"});
+                     {"stop_distance_m", "restart_distance_m", "walk_within_deg", "turn_beyond_deg", "lost_after_s", "switch_ramp_s"});
     ApproachSettings& a = file.approach;
     a.stop_distance_m = positive_in(reader, approach, "approach", "stop_distance_m", a.stop_distance_m);
     a.restart_distance_m = positive_in(reader, approach, "approach", "restart_distance_m", a.restart_distance_m);
@@ -79,11 +78,6 @@ Expected<PlayerFile> load_player_file(const std::filesystem::path& path) {
       reader.fail(approach.get("turn_beyond_deg"), "approach.turn_beyond_deg", "must be more than walk_within_deg");
     }
     a.lost_after_s = positive_in(reader, approach, "approach", "lost_after_s", a.lost_after_s);
-    a.steer_gain_deg_per_deg = reader.number_in(approach, "approach", "steer_gain_deg_per_deg", a.steer_gain_deg_per_deg);
-    if (a.steer_gain_deg_per_deg < 0.0) {
-      reader.fail(approach.get("steer_gain_deg_per_deg"), "approach.steer_gain_deg_per_deg", "must be >= 0");
-    }
-    a.steer_max_deg = positive_in(reader, approach, "approach", "steer_max_deg", a.steer_max_deg);
     a.switch_ramp_s = positive_in(reader, approach, "approach", "switch_ramp_s", a.switch_ramp_s);
 
     const toml::table& head = table_in(reader, root, "head");

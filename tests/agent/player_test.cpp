@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "gaitforge/agent/ball_sight.hpp"
+#include "gaitforge/agent/body_motion.hpp"
 #include "gaitforge/agent/player_file.hpp"
 #include "gaitforge/protocol/percept.hpp"
 
@@ -95,6 +96,34 @@ TEST(AgentPlayerFile, TheDefaultLoadsAndBadValuesNameFileLineAndKey) {
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message().find("not a keyframe motion"), std::string::npos) << bad.error().message();
   std::filesystem::remove_all(dir);
+}
+
+TEST(AgentBodyMotion, TheWalksHeadingControlSteersTowardTheCommandedHeadingAfterTheRamp) {
+  const Expected<PlayerFile> file = load_player_file(kPlayer);
+  ASSERT_TRUE(file.ok()) << file.error().message();
+  ASSERT_FALSE(file->walk.heading.terms.empty());
+  const double gain = file->walk.heading.terms.front().gain_deg_per_deg;
+  ASSERT_GT(gain, 0.0);
+  const JointAngles standing{};
+  BodyMotion steered, straight;
+  steered.start(&file->walk, 0.0, 1.0, standing);
+  straight.start(&file->walk, 0.0, 1.0, standing);
+  const int hip_roll = nao::index(nao::JointId::l_hip_roll);
+  JointAngles next{}, after{}, next_straight{}, after_straight{};
+  for (double t = 0.02; t < 1.5; t += 0.02) {
+    steered.update(0.0, 0.02);
+    straight.update(0.0, 0.02);
+    steered.heading().command_heading_deg(10.0);
+    steered.targets_deg(t, 0.02, Eigen::Vector3d::Zero(), next, after);
+    straight.targets_deg(t, 0.02, Eigen::Vector3d::Zero(), next_straight, after_straight);
+    const double expected = t < 1.0 ? 0.0 : gain * 10.0;  // the ramp is open loop
+    EXPECT_NEAR(next[hip_roll] - next_straight[hip_roll], expected, 1e-9) << t;
+    EXPECT_NEAR(after[hip_roll] - after_straight[hip_roll], expected, 1e-9) << t;
+  }
+  // A new start (another gait or standing) resets the estimate and the command.
+  steered.start(nullptr, 2.0, 1.0, standing);
+  EXPECT_EQ(steered.heading().commanded_heading_deg(), 0.0);
+  EXPECT_FALSE(steered.heading().steers());
 }
 
 // Feeds the player percepts as rcssserver3d writes them: standing, a play mode, a ball sighting.

@@ -3,7 +3,7 @@
 // it holds still while the play mode forbids motion (BeforeKickOff, Goal_Left/Right, GameOver).
 // Then it searches for the ball in See with its head (and its body after a while), turns on the
 // spot toward it with the turn gaits, walks to it with the walk gait and stands within the stop
-// distance, steering the walk toward it with the hip yaw-pitch. A fall is read from the accelerometer; once the robot lies still it plays the
+// distance, the walk's heading control steering toward it. A fall is read from the accelerometer; once the robot lies still it plays the
 // player file's get-up motion for the side it lies on (without one it holds still until upright).
 #pragma once
 
@@ -60,8 +60,6 @@ class Player : public AgentProgram {
   void approach(const BallEstimate& ball);
   void enter(PlayerState state);
   bool tilted_over() const;
-  // Walking: the hip yaw-pitch offset that steers toward the ball (positive: to the left).
-  double steering_deg() const;
   void compose(CycleOutput& out);
 
   PlayerConfig config_;

@@ -17,8 +17,6 @@ struct ApproachSettings {
   double walk_within_deg = 20.0;    // turning: walk once the ball's bearing is this small
   double turn_beyond_deg = 45.0;    // walking: turn once the ball's bearing is this large
   double lost_after_s = 1.5;        // no sight of the ball this long: stand and search
-  double steer_gain_deg_per_deg = 0.0;  // walking: hip yaw-pitch offset per degree of the ball's bearing (0: off)
-  double steer_max_deg = 12.0;          // and at most this
   double switch_ramp_s = 1.0;       // ramp from the measured pose into standing (gaits: their own ramp_s)
 };
 
