@@ -45,6 +45,18 @@ std::vector<double> sample_values() {
     // Values near the wire's range and on two-decimal grids.
     values.push_back(static_cast<double>(static_cast<std::int64_t>(rng() % 2000001) - 1000000) / 1000.0);
     values.push_back(static_cast<double>(static_cast<std::int64_t>(rng() % 200001) - 100000) / 8.0);
+    // Every decade around the monitor's fixed-point range, and halfway between two six-digit
+    // values (the ties and near-ties of its rounding).
+    const double decade = std::pow(10.0, static_cast<double>(rng() % 14) - 6.0);
+    const double mantissa = 1.0 + static_cast<double>(rng() % 9000000) / 1e6;
+    values.push_back((rng() % 2 ? -1.0 : 1.0) * mantissa * decade);
+    const double halfway = (static_cast<double>(100000 + rng() % 900000) + 0.5) * decade / 1e5;
+    values.push_back(halfway);
+    values.push_back(std::nextafter(halfway, 0.0));
+    values.push_back(std::nextafter(halfway, 1e300));
+    values.push_back(decade);
+    values.push_back(std::nextafter(decade, 0.0));
+    values.push_back(999999.5 * decade / 1e5);
   }
   return values;
 }
