@@ -205,6 +205,7 @@ class Match {
   // Monitor bookkeeping per channel: items are sent when they change.
   std::vector<protocol::SceneNode> static_nodes_;
   std::vector<protocol::SceneNode> scene_;  // the scene as last written
+  std::vector<sim::Transform> moved_bodies_;  // move_scene's scratch
   struct SentState {
     bool team_left = false;
     bool team_right = false;
@@ -217,6 +218,8 @@ class Match {
     bool used = false;  // an unused channel collects no fouls
     bool needs_full = true;
     DeltaEncoder delta;
+    std::vector<protocol::SceneNode> delta_nodes;  // the last delta's tree, reused by the next
+    std::size_t frame_bytes = 0;                   // the last frame's size, reserved for the next
     SentState sent;
     std::vector<protocol::Foul> fouls;  // since the channel's last frame
   };

@@ -24,11 +24,10 @@ void Match::build_scene() {
 bool Match::move_scene() {
   if (scene_.size() != static_nodes_.size() + 1 + agents_.size()) return false;
   move_ball_node(scene_[static_nodes_.size()], sim::ball(world_));
-  std::vector<sim::Transform> bodies;
   for (std::size_t i = 0; i < agents_.size(); ++i) {
-    bodies.clear();
-    if (agents_[i].robot) sim::body_transforms(world_, *agents_[i].robot, bodies);
-    if (!move_agent_node(scene_[static_nodes_.size() + 1 + i], bodies)) return false;
+    moved_bodies_.clear();
+    if (agents_[i].robot) sim::body_transforms(world_, *agents_[i].robot, moved_bodies_);
+    if (!move_agent_node(scene_[static_nodes_.size() + 1 + i], moved_bodies_)) return false;
   }
   return true;
 }
@@ -116,7 +115,9 @@ std::string Match::full_monitor_frame(MonitorChannel which) {
   channel.delta.reset(frame.nodes);
   channel.needs_full = false;
   std::string out;
+  out.reserve(channel.frame_bytes);
   protocol::write_monitor_frame(frame, out);
+  channel.frame_bytes = out.size();
   return out;
 }
 
@@ -128,9 +129,13 @@ std::string Match::delta_monitor_frame(MonitorChannel which) {
   frame.kind = protocol::MonitorFrameKind::delta;
   // Between full frames only transforms move (anything else sets needs_full_frame_).
   if (!move_scene()) build_scene();
-  frame.nodes = channel.delta.delta(scene_);
+  channel.delta.delta(scene_, channel.delta_nodes);
+  frame.nodes.swap(channel.delta_nodes);
   std::string out;
+  out.reserve(channel.frame_bytes);
   protocol::write_monitor_frame(frame, out);
+  frame.nodes.swap(channel.delta_nodes);
+  channel.frame_bytes = out.size();
   return out;
 }
 

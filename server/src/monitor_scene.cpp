@@ -260,19 +260,20 @@ void DeltaEncoder::reset(const std::vector<SceneNode>& nodes) {
   repeat_visibility_ = true;
 }
 
-std::vector<SceneNode> DeltaEncoder::delta(const std::vector<SceneNode>& nodes) {
-  std::vector<SceneNode> out;
-  out.reserve(nodes.size());
+void DeltaEncoder::delta(const std::vector<SceneNode>& nodes, std::vector<SceneNode>& out) {
+  out.resize(nodes.size());
   std::size_t transform_index = 0;
   std::size_t mesh_index = 0;
-  for (const auto& node : nodes) out.push_back(delta_of(node, transform_index, mesh_index));
+  for (std::size_t i = 0; i < nodes.size(); ++i) delta_of(nodes[i], out[i], transform_index, mesh_index);
   repeat_visibility_ = false;
-  return out;
 }
 
-SceneNode DeltaEncoder::delta_of(const SceneNode& node, std::size_t& transform_index, std::size_t& mesh_index) {
-  SceneNode out;
+void DeltaEncoder::delta_of(const SceneNode& node, SceneNode& out, std::size_t& transform_index,
+                            std::size_t& mesh_index) {
+  // Only kind, slt and visible are ever set in a delta node.
   out.kind = node.kind;
+  out.slt.reset();
+  out.visible.reset();
   if (node.kind == SceneNodeKind::transform || node.kind == SceneNodeKind::light) {
     out.kind = SceneNodeKind::unchanged;
   }
@@ -291,9 +292,10 @@ SceneNode DeltaEncoder::delta_of(const SceneNode& node, std::size_t& transform_i
     sent_visible_[mesh_index] = visible;
     ++mesh_index;
   }
-  out.children.reserve(node.children.size());
-  for (const auto& child : node.children) out.children.push_back(delta_of(child, transform_index, mesh_index));
-  return out;
+  out.children.resize(node.children.size());
+  for (std::size_t i = 0; i < node.children.size(); ++i) {
+    delta_of(node.children[i], out.children[i], transform_index, mesh_index);
+  }
 }
 
 }  // namespace gaitforge::server

@@ -47,12 +47,13 @@ class DeltaEncoder {
   // Call after a full frame went out with `nodes`: they become the values last sent, and the
   // next delta repeats every mesh's visibility (as the recording shows).
   void reset(const std::vector<protocol::SceneNode>& nodes);
-  // The delta of `nodes` against the values last sent; updates them.
-  std::vector<protocol::SceneNode> delta(const std::vector<protocol::SceneNode>& nodes);
+  // The delta of `nodes` against the values last sent, into `out`; updates them. `out` keeps
+  // its nodes from the last delta (the scene's shape rarely changes), so a frame allocates none.
+  void delta(const std::vector<protocol::SceneNode>& nodes, std::vector<protocol::SceneNode>& out);
 
  private:
-  protocol::SceneNode delta_of(const protocol::SceneNode& node, std::size_t& transform_index,
-                               std::size_t& mesh_index);
+  void delta_of(const protocol::SceneNode& node, protocol::SceneNode& out, std::size_t& transform_index,
+                std::size_t& mesh_index);
   std::vector<protocol::Matrix4> sent_transforms_;  // pre-order over transform nodes
   std::vector<bool> sent_visible_;                 // pre-order over mesh nodes
   bool repeat_visibility_ = false;
