@@ -27,18 +27,27 @@ SIMSPARK_AGENT_PORT = 3100
 SIMSPARK_MONITOR_PORT = 3200
 
 
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+def free_port(port_range=None, taken=()):
+    """A port nothing is bound to: any (the kernel's choice), or the first free one in port_range
+    (inclusive; lets users who share a machine keep to ranges of their own) not in taken."""
+    for port in [0] if port_range is None else range(port_range[0], port_range[1] + 1):
+        if port in taken:
+            continue
+        with socket.socket() as s:
+            try:
+                s.bind(("127.0.0.1", port))
+            except OSError:
+                continue
+            return s.getsockname()[1]
+    sys.exit(f"bench-carry-over: no free port in {port_range[0]}..{port_range[1]}")
 
 
-def server_argv(command):
+def server_argv(command, port_range=None):
     """The command split into words, its placeholders replaced; and the agent and monitor ports."""
     ports = {"agent_port": SIMSPARK_AGENT_PORT, "monitor_port": SIMSPARK_MONITOR_PORT}
     for key in ports:
         if "{" + key + "}" in command:
-            ports[key] = free_port()
+            ports[key] = free_port(port_range, taken=ports.values())
     try:
         words = [word.format(**ports) for word in shlex.split(command)]
     except (KeyError, IndexError, ValueError) as e:
@@ -71,10 +80,10 @@ def stop(server):
 
 
 def run_agent_on_other_server(server_command, agent_program, params, fitness, seed, sync, startup_timeout, timeout_s,
-                              figures):
+                              figures, port_range=None):
     """figures(fitness) of one trial of params by agent_program on a fresh other server, or a
     sentence saying why there are none."""
-    argv, agent_port, monitor_port = server_argv(server_command)
+    argv, agent_port, monitor_port = server_argv(server_command, port_range)
     try:
         server = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     except OSError as e:

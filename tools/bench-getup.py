@@ -3,7 +3,8 @@
 --poses lying poses varied by perturbing every lay-down target by up to --perturb-deg (pose i
 draws with trial seed --seed + i), and prints per side the success rate, the median and worst
 get-up time (agent/README.md "Getting up": from the get-up's start until the robot is upright
-and then stands still for 2 s) and how the robot lay. Exits 1 when a side gets up from fewer
+and then stands still for 2 s) and how the robot lay; with --retries, how many runs gave no figures
+and why (a pose is then run again). Exits 1 when a side gets up from fewer
 than --min-success of its poses or its worst success takes more than --max-time-s.
 
   /usr/bin/python3 tools/bench-getup.py --poses 20 --seed 1
@@ -74,7 +75,7 @@ def run_ours(args, params, fitness, seed):
 
 def run_other(args, params, fitness, seed, other):
     return other.run_agent_on_other_server(args.server_command, args.agent_program, params, fitness, seed, args.sync,
-                                           args.startup_timeout, args.length_s * 10 + 60, getup_figures)
+                                           args.startup_timeout, args.length_s * 10 + 60, getup_figures, args.port_range)
 
 
 def main():
@@ -96,6 +97,10 @@ def main():
     parser.add_argument("--server-command", help="another SimSpark server to run the trials on instead of ours")
     parser.add_argument("--sync", action="store_true", help="the other server runs in agent sync mode")
     parser.add_argument("--startup-timeout", type=float, default=30.0, help="seconds for the other server to accept")
+    parser.add_argument("--retries", type=int, default=0,
+                        help="run a pose again this often when a run gives no figures (a server that stalls)")
+    parser.add_argument("--port-range", type=int, nargs=2, metavar=("LOW", "HIGH"),
+                        help="take {agent_port}/{monitor_port} from these ports (default: any free port)")
     parser.add_argument("--verbose", action="store_true", help="print every pose")
     args = parser.parse_args()
     program = args.agent_program if args.server_command else args.trial_program
@@ -112,13 +117,18 @@ def main():
         for side in args.sides:
             motion = getattr(args, f"motion_{side}")
             lay_down = getattr(args, f"lay_down_{side}")
-            times, lying, failures = [], {"front": 0, "back": 0, "side": 0, "not-lying": 0}, []
+            times, lying, failures, failed_runs = [], {"front": 0, "back": 0, "side": 0, "not-lying": 0}, [], []
             for i in range(args.poses):
                 seed = args.seed + i
                 params = Path(scratch) / f"{side}-{seed}.toml"
                 params.write_text(getup_params(motion, lay_down, args, seed))
                 fitness = Path(scratch) / f"{side}-{seed}.fitness.toml"
-                figures = run_other(args, params, fitness, seed, other) if other else run_ours(args, params, fitness, seed)
+                for attempt in range(1 + args.retries):
+                    fitness.unlink(missing_ok=True)
+                    figures = run_other(args, params, fitness, seed, other) if other else run_ours(args, params, fitness, seed)
+                    if not isinstance(figures, str):
+                        break
+                    failed_runs.append(f"seed {seed}, run {attempt + 1}: {figures}")
                 if isinstance(figures, str):
                     failures.append(f"seed {seed}: {figures}")
                     continue
@@ -135,7 +145,9 @@ def main():
             print(f"| {side} | {motion} | {len(times)} of {args.poses} ({100 * share:.0f} %) | {median} | {worst} | "
                   f"{lying['front']}/{lying['back']}/{lying['side']}/{lying['not-lying']} | {args.poses - measured} |", flush=True)
             for failure in failures:
-                print(f"  {failure}")
+                print(f"  not measured: {failure}")
+            if args.retries:
+                print(f"  {len(failed_runs)} runs gave no figures" + "".join(f"\n    {run}" for run in failed_runs))
             short = short or share < args.min_success or (times and max(times) > args.max_time_s)
     if short:
         print(f"\nbelow {100 * args.min_success:g} % of the poses or slower than {args.max_time_s:g} s on a side")

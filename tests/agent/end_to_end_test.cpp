@@ -249,7 +249,8 @@ TEST_F(AgentEndToEnd, TheShippedGetupMotionGetsUpFromTheFront) {
   const toml::table f = fitness();
   EXPECT_EQ(f["lying_side"].value<std::string>(), "front");
   EXPECT_EQ(f["got_up"].value<bool>(), true);
-  EXPECT_LT(*f["getup_time_s"].value<double>(), 7.0);  // 6.12 s when it was shipped
+  EXPECT_LT(*f["getup_time_s"].value<double>(), 5.0);  // 3.00 s when it was shipped
+  EXPECT_GT(*f["uprightness_end"].value<double>(), 0.95);
 }
 
 TEST_F(AgentEndToEnd, TheFrontLayDownMotionLaysTheRobotStillOnItsFront) { expect_lying_still_after("front"); }

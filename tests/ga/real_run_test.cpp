@@ -1,7 +1,9 @@
 // A short evolution on the in-repo server and agent through the default evaluation command.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
 
 #include <toml++/toml.h>
@@ -198,6 +200,35 @@ TEST(ga_real_run, MultiStartTrialScoresTheMeanOverMovedStarts) {
   const toml::table worst_fitness = toml::parse_file(fitness_file.string());
   EXPECT_DOUBLE_EQ(worst_fitness["fitness"].value<double>().value(),
                    std::max(each[0].value<double>().value(), each[1].value<double>().value()));
+}
+
+TEST(ga_real_run, MultiStartTrialRunsAGetupOncePerPoseSeed) {
+  const std::string bin = GAITFORGE_BIN_DIR;
+  if (!in_repo_server_built()) GTEST_SKIP() << "gaitforge-server and gaitforge-agent are not built";
+  TempDir dir;
+  const std::string source = GAITFORGE_SOURCE_DIR;
+  std::string motion = read_text(source + "/configs/motions/getup-front.toml");
+  motion.replace(motion.find("../families/"), 12, source + "/configs/families/");
+  motion.replace(motion.find("\"lay-down-front.toml\""), 21, "\"" + source + "/configs/motions/lay-down-front.toml\"");
+  write_text(dir.path() / "params.toml", motion + "lay_down_perturb_deg = 10.0\n");
+  const auto fitness_file = dir.path() / "fitness.toml";
+  const ProgramRun trial = run_program({"/usr/bin/python3", source + "/tools/multi_start_trial.py", "--params",
+                                        (dir.path() / "params.toml").string(), "--fitness-out", fitness_file.string(),
+                                        "--trial-program", bin + "/gaitforge-trial", "--pose-seed", "3", "--pose-seed", "4"},
+                                       dir.path(), 120);
+  ASSERT_TRUE(trial.exit.success()) << trial.output;
+  const toml::table fitness = toml::parse_file(fitness_file.string());
+  ASSERT_EQ(fitness["trial_fitness"].as_array()->size(), 2u);
+  for (const char* seed : {"3", "4"}) {
+    const toml::table each = toml::parse_file((dir.path() / ("start-0-seed-" + std::string(seed) + ".params.toml")).string());
+    EXPECT_EQ(each["trial"]["seed"].value<std::int64_t>(), std::stoll(seed));
+    const toml::table scored = toml::parse_file((dir.path() / ("start-0-seed-" + std::string(seed) + ".fitness.toml")).string());
+    EXPECT_EQ(scored["got_up"].value<bool>(), true) << seed;  // the shipped front get-up, from both poses
+  }
+  EXPECT_EQ(fitness["got_up"].value<bool>(), true);
+  const toml::array& each = *fitness["trial_fitness"].as_array();
+  EXPECT_DOUBLE_EQ(fitness["getup_time_s"].value<double>().value(),
+                   std::max(each[0].value<double>().value(), each[1].value<double>().value()));  // a success's fitness is its time
 }
 
 }  // namespace
