@@ -309,7 +309,7 @@ def main():
                              "robot from the ball deg, heading off facing the ball deg")
     parser.add_argument("--hold-s", type=float, default=0.0,
                         help="reach: after reaching the ball, watch this much game time more (does it stop and stay up?)")
-    parser.add_argument("--require", action="store_true", help="reach: exit 1 unless every start reached the ball")
+    parser.add_argument("--require", action="store_true", help="reach: exit 1 unless every start reached the ball (and, with --hold-s, stayed up within 0.5 m of it)")
     parser.add_argument("--game-s", type=float, default=120.0, help="game: seconds of real time after kick-off")
     parser.add_argument("--server-command", help="start this server instead of ours (agent port 3100, monitor 3200)")
     parser.add_argument("--server-start-s", type=float, default=3.0, help="seconds to wait for --server-command to listen")
@@ -321,8 +321,11 @@ def main():
     if args.json:
         with open(args.json, "w") as f:
             json.dump(summary, f, indent=1)
-    if args.require and args.what == "reach" and math.isinf(summary["worst_s"]):
-        sys.exit("not every start reached the ball")
+    if args.require and args.what == "reach":
+        if math.isinf(summary["worst_s"]):
+            sys.exit("not every start reached the ball")
+        if any(r.get("fell_after") or r.get("farthest_after_m", 0.0) > REACH_M for r in summary["starts"]):
+            sys.exit(f"not every start stopped within {REACH_M} m of the ball and stayed up for --hold-s")
 
 
 if __name__ == "__main__":

@@ -206,7 +206,7 @@ void Player::approach(const BallEstimate& ball) {
   const double bearing = ball.bearing_deg;
   const PlayerState toward = bearing >= 0.0 ? PlayerState::turning_left : PlayerState::turning_right;
   const double in_state_s = now_s_ - state_started_at_s_;
-  const bool settled = in_state_s >= a.switch_ramp_s + kSettleS;
+  const bool settled = in_state_s >= standing_after_s_ + kSettleS;
   switch (state_) {
     case PlayerState::at_ball:
       if (settled && ball.distance_m > a.restart_distance_m) {
@@ -255,10 +255,12 @@ void Player::enter(PlayerState state) {
   switch (state) {
     case PlayerState::searching:
     case PlayerState::at_ball:
+      standing_after_s_ = ramp_s;
       if (previous == PlayerState::getting_up || previous == PlayerState::fallen) {
         body_.start(nullptr, now_s_, ramp_s, measured_deg_);
       } else if (body_.gait() != nullptr) {
-        body_.fade_out(now_s_, ramp_s);
+        if (body_.gait() == &config_.file.walk) standing_after_s_ = config_.file.approach.walk_fade_s;
+        body_.fade_out(now_s_, standing_after_s_);
       } else if (!body_.started()) {
         body_.start(nullptr, now_s_, ramp_s, measured_deg_);
       }

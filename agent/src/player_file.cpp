@@ -65,7 +65,8 @@ Expected<PlayerFile> load_player_file(const std::filesystem::path& path) {
 
     const toml::table& approach = table_in(reader, root, "approach");
     reader.only_keys(approach, "approach",
-                     {"stop_distance_m", "restart_distance_m", "walk_within_deg", "turn_beyond_deg", "lost_after_s", "switch_ramp_s"});
+                     {"stop_distance_m", "restart_distance_m", "walk_within_deg", "turn_beyond_deg", "lost_after_s", "switch_ramp_s",
+                      "walk_fade_s"});
     ApproachSettings& a = file.approach;
     a.stop_distance_m = positive_in(reader, approach, "approach", "stop_distance_m", a.stop_distance_m);
     a.restart_distance_m = positive_in(reader, approach, "approach", "restart_distance_m", a.restart_distance_m);
@@ -79,6 +80,7 @@ Expected<PlayerFile> load_player_file(const std::filesystem::path& path) {
     }
     a.lost_after_s = positive_in(reader, approach, "approach", "lost_after_s", a.lost_after_s);
     a.switch_ramp_s = positive_in(reader, approach, "approach", "switch_ramp_s", a.switch_ramp_s);
+    a.walk_fade_s = positive_in(reader, approach, "approach", "walk_fade_s", a.walk_fade_s);
 
     const toml::table& head = table_in(reader, root, "head");
     reader.only_keys(head, "head", {"scan_pitch_deg", "scan_speed_deg_s", "track_speed_deg_s", "search_turn_after_s"});

@@ -28,10 +28,11 @@ gaitforge_add_test(agent_end_to_end_tests
   LIBS tomlplusplus::tomlplusplus fmt::fmt
   TIMEOUT 120)
 
-# The player from a start 1 m from the ball, facing it, on our server, timed by the harness's trainer client.
+# The player from a start 3 m from the ball, facing it, on our server, timed by the harness's
+# trainer client: within 0.5 m in 15 s of game time (8.3 s measured), then stopped there and up for 3 s.
 add_test(NAME agent.PlayerReachesTheBallFromOneStart
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/player_harness.py reach --bin ${CMAKE_BINARY_DIR}/bin
-          --player ${CMAKE_SOURCE_DIR}/configs/player/default.toml --start 1,180,0 --timeout-s 10 --require)
+          --player ${CMAKE_SOURCE_DIR}/configs/player/default.toml --start 3,180,0 --timeout-s 15 --hold-s 3 --require)
 set_tests_properties(agent.PlayerReachesTheBallFromOneStart PROPERTIES TIMEOUT 60 LABELS agent_end_to_end_tests)
 
 if(GAITFORGE_BENCHMARKS)

@@ -70,7 +70,7 @@ TEST(AgentPlayerFile, TheDefaultLoadsAndBadValuesNameFileLineAndKey) {
   ASSERT_TRUE(file.ok()) << file.error().message();
   EXPECT_FALSE(file->walk.gait.joints.empty());
   EXPECT_FALSE(file->turn_left.gait.joints.empty());
-  EXPECT_LT(file->approach.stop_distance_m, 0.5);
+  EXPECT_LT(file->approach.stop_distance_m, file->approach.restart_distance_m);
 
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gaitforge-player-file-test";
   std::filesystem::create_directories(dir);
@@ -86,6 +86,9 @@ TEST(AgentPlayerFile, TheDefaultLoadsAndBadValuesNameFileLineAndKey) {
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message().find("restart_distance_m: must be more than stop_distance_m"), std::string::npos)
       << bad.error().message();
+  bad = write(gaits + "[approach]\nwalk_fade_s = 0\n");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message().find("approach.walk_fade_s: must be > 0"), std::string::npos) << bad.error().message();
   bad = write(gaits + "[approach]\nstop_m = 0.3\n");
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message().find("p.toml:6: approach.stop_m: unknown key"), std::string::npos) << bad.error().message();

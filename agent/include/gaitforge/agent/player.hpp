@@ -74,6 +74,7 @@ class Player : public AgentProgram {
   int state_started_at_ = 0;  // percept count when the state began
   double now_s_ = 0.0;
   double state_started_at_s_ = 0.0;
+  double standing_after_s_ = 0.0;  // searching, at the ball: the ramp or fade into standing takes this long
   std::optional<double> last_percept_s_;
   std::optional<int> unum_;
   std::string play_mode_;

@@ -17,7 +17,8 @@ struct ApproachSettings {
   double walk_within_deg = 20.0;    // turning: walk once the ball's bearing is this small
   double turn_beyond_deg = 45.0;    // walking: turn once the ball's bearing is this large
   double lost_after_s = 1.5;        // no sight of the ball this long: stand and search
-  double switch_ramp_s = 1.0;       // ramp from the measured pose into standing (gaits: their own ramp_s)
+  double switch_ramp_s = 1.0;       // ramp from the measured pose into standing (gaits: their own ramp_s); a turn's fade
+  double walk_fade_s = 2.0;         // the walk's fade when it stops (a shorter one falls forward)
 };
 
 struct HeadSettings {
