@@ -240,7 +240,7 @@ TEST_F(AgentEndToEnd, TheShippedGetupMotionGetsUpFromTheBack) {
   const toml::table f = fitness();
   EXPECT_EQ(f["lying_side"].value<std::string>(), "back");
   EXPECT_EQ(f["got_up"].value<bool>(), true);
-  EXPECT_LT(*f["getup_time_s"].value<double>(), 5.0);  // 4.24 s when it was shipped
+  EXPECT_LT(*f["getup_time_s"].value<double>(), 5.0);  // 3.36 s when it was shipped
   EXPECT_GT(*f["uprightness_end"].value<double>(), 0.95);
 }
 
