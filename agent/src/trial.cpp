@@ -361,16 +361,19 @@ void Trial::compose(CycleOutput& out) {
 
 void Trial::record_row() {
   TraceRow row;
-  row.sim_time_s = now_s_;
-  row.trial_time_s = trial_time_s();
   row.phase = to_string(phase_);
   row.has_truth = tracker_.frames() > 0;
-  if (row.has_truth) row.truth = truth_;
-  row.gyro_deg_s = gyro_deg_s_;
-  if (has_target_) row.target_deg = target_deg_;
-  row.measured_deg = measured_deg_;
-  row.velocity_rad_s = velocity_rad_s_;
   row.support = foot_support(config_.robot_type, truth_.robot, percept_.force_resistance);
+  // The support margin needs only the phase and the support; the rest is for the trace.
+  if (trace_ != nullptr) {
+    row.sim_time_s = now_s_;
+    row.trial_time_s = trial_time_s();
+    if (row.has_truth) row.truth = truth_;
+    row.gyro_deg_s = gyro_deg_s_;
+    if (has_target_) row.target_deg = target_deg_;
+    row.measured_deg = measured_deg_;
+    row.velocity_rad_s = velocity_rad_s_;
+  }
   pending_rows_.emplace_back(row.has_truth ? truth_frame_ : 0, std::move(row));
   release_rows(std::nullopt);
 }
