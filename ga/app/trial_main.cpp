@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
   request.trace_out = trace;
   request.monitor_log = monitor_log;
   if (!server.empty()) request.server = server;
+  // Our server sends the agent's monitor client just its ground truth; another need not know how.
+  request.ground_truth_monitor = server.empty();
   // The local executor names each of its workers in the environment: one kept server each, when
   // the server is ours (another --server need not know --trials-on-stdin).
   const char* worker_from_environment = std::getenv("GAITFORGE_WORKER");

@@ -153,7 +153,9 @@ Status run_agent(const TrialRequest& request, const ServerSide& server, const st
 }
 
 std::vector<std::string> server_argv(const TrialRequest& request) {
-  return {request.server.string(), "--sync", "--agent-port", "0", "--server-port", "0", "--no-referee"};
+  std::vector<std::string> argv{request.server.string(), "--sync", "--agent-port", "0", "--server-port", "0", "--no-referee"};
+  if (request.ground_truth_monitor) argv.emplace_back("--ground-truth-monitor");
+  return argv;
 }
 
 Status run_on_fresh_server(const TrialRequest& request, const std::function<bool()>& stop_requested) {

@@ -45,6 +45,9 @@ std::variant<Settings, EarlyExit> parse_command_line(int argc, const char* const
                  "record the monitor stream to FILE as rcssserver3d's logger does (a line every 0.2 s)");
   app.add_flag("--monitor-log-every-frame", settings.monitor_log.every_frame,
                "log every monitor frame (0.04 s) instead of every 0.2 s");
+  app.add_flag("--ground-truth-monitor", settings.monitor_stream.ground_truth_only,
+               "live monitor frames carry only the game state, the ball and the robots (a trial's ground "
+               "truth; gaitforge-trial), not the static scene; a --monitor-log keeps the full scene");
   auto* kept_flag = app.add_flag(
       "--trials-on-stdin", settings.kept.trials_on_stdin,
       "kept for many trials (gaitforge-trial): each line 'trial <n> <seed>' on stdin drops every client and "

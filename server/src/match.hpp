@@ -176,6 +176,8 @@ class Match {
   bool move_scene();
   struct ChannelState;
   ChannelState& channel_state(MonitorChannel channel);
+  // The first scene node a channel's frames carry: the ball's for a ground-truth-only stream.
+  std::size_t scene_start(MonitorChannel channel) const;
   protocol::MonitorGameState monitor_state(ChannelState& channel, bool full);
 
   Settings settings_;

@@ -32,6 +32,11 @@ bool Match::move_scene() {
   return true;
 }
 
+std::size_t Match::scene_start(MonitorChannel channel) const {
+  const bool ground_truth_only = channel == MonitorChannel::live && settings_.monitor_stream.ground_truth_only;
+  return ground_truth_only ? static_nodes_.size() : 0;
+}
+
 Match::ChannelState& Match::channel_state(MonitorChannel channel) {
   ChannelState& state = channels_[static_cast<std::size_t>(channel)];
   state.used = true;
@@ -111,7 +116,7 @@ std::string Match::full_monitor_frame(MonitorChannel which) {
   frame.state = monitor_state(channel, true);
   frame.kind = protocol::MonitorFrameKind::full;
   build_scene();
-  frame.nodes = scene_;
+  frame.nodes.assign(scene_.begin() + static_cast<std::ptrdiff_t>(scene_start(which)), scene_.end());
   channel.delta.reset(frame.nodes);
   channel.needs_full = false;
   std::string out;
@@ -129,7 +134,7 @@ std::string Match::delta_monitor_frame(MonitorChannel which) {
   frame.kind = protocol::MonitorFrameKind::delta;
   // Between full frames only transforms move (anything else sets needs_full_frame_).
   if (!move_scene()) build_scene();
-  channel.delta.delta(scene_, channel.delta_nodes);
+  channel.delta.delta(std::span(scene_).subspan(scene_start(which)), channel.delta_nodes);
   frame.nodes.swap(channel.delta_nodes);
   std::string out;
   out.reserve(channel.frame_bytes);

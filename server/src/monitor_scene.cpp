@@ -253,14 +253,14 @@ bool move_agent_node(SceneNode& node, const std::vector<sim::Transform>& bodies)
   return true;
 }
 
-void DeltaEncoder::reset(const std::vector<SceneNode>& nodes) {
+void DeltaEncoder::reset(std::span<const SceneNode> nodes) {
   sent_transforms_.clear();
   sent_visible_.clear();
   for (const auto& node : nodes) collect(node, sent_transforms_, sent_visible_);
   repeat_visibility_ = true;
 }
 
-void DeltaEncoder::delta(const std::vector<SceneNode>& nodes, std::vector<SceneNode>& out) {
+void DeltaEncoder::delta(std::span<const SceneNode> nodes, std::vector<SceneNode>& out) {
   out.resize(nodes.size());
   std::size_t transform_index = 0;
   std::size_t mesh_index = 0;

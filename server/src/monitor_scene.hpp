@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -46,10 +47,10 @@ class DeltaEncoder {
  public:
   // Call after a full frame went out with `nodes`: they become the values last sent, and the
   // next delta repeats every mesh's visibility (as the recording shows).
-  void reset(const std::vector<protocol::SceneNode>& nodes);
+  void reset(std::span<const protocol::SceneNode> nodes);
   // The delta of `nodes` against the values last sent, into `out`; updates them. `out` keeps
   // its nodes from the last delta (the scene's shape rarely changes), so a frame allocates none.
-  void delta(const std::vector<protocol::SceneNode>& nodes, std::vector<protocol::SceneNode>& out);
+  void delta(std::span<const protocol::SceneNode> nodes, std::vector<protocol::SceneNode>& out);
 
  private:
   void delta_of(const protocol::SceneNode& node, protocol::SceneNode& out, std::size_t& transform_index,

@@ -174,6 +174,33 @@ TEST(ServerMatch, MonitorFramesHaveTheRecordedTreeNodeOrderAndItems) {
   }
 }
 
+TEST(ServerMatch, AGroundTruthStreamIsTheSceneFromTheBallOnWithTheSameStateAndTheLogKeepsItAll) {
+  Settings ground_truth;
+  ground_truth.monitor_stream.ground_truth_only = true;
+  Fixture standard;
+  Fixture ours(ground_truth);
+  for (Fixture* f : {&standard, &ours}) {
+    f->match.agent_frame(f->id, "(beam -3 0 0)(lle4 -1)(rae1 2)");
+    f->match.step();
+  }
+  auto standard_full = protocol::parse_monitor_frame(standard.match.full_monitor_frame());
+  auto ours_full = protocol::parse_monitor_frame(ours.match.full_monitor_frame());
+  ASSERT_TRUE(standard_full.ok() && ours_full.ok());
+  ASSERT_EQ(ours_full->nodes.size(), 2u);  // the ball and the one robot
+  const auto ball = standard_full->nodes.end() - 2;
+  EXPECT_EQ(ours_full->nodes, std::vector<protocol::SceneNode>(ball, standard_full->nodes.end()));
+  EXPECT_EQ(ours_full->state, standard_full->state);
+  for (int i = 0; i < 6; ++i) {
+    for (Fixture* f : {&standard, &ours}) f->match.step();
+    auto standard_delta = protocol::parse_monitor_frame(standard.match.delta_monitor_frame());
+    auto ours_delta = protocol::parse_monitor_frame(ours.match.delta_monitor_frame());
+    ASSERT_TRUE(standard_delta.ok() && ours_delta.ok());
+    EXPECT_EQ(ours_delta->nodes, std::vector<protocol::SceneNode>(standard_delta->nodes.end() - 2, standard_delta->nodes.end()));
+    EXPECT_EQ(ours_delta->state, standard_delta->state);
+  }
+  EXPECT_EQ(ours.match.full_monitor_frame(MonitorChannel::log), standard.match.full_monitor_frame(MonitorChannel::log));
+}
+
 TEST(ServerMatch, SceneNodesWithOnlyTheirPosesMovedEqualNodesBuiltAnew) {
   // Delta frames move the last full frame's tree instead of building the scene again.
   Fixture f;

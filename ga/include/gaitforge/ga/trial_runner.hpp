@@ -19,6 +19,9 @@ struct TrialRequest {
   std::uint64_t seed = 1;
   std::string worker_key;           // empty: a server of its own; else the worker's kept server
   std::filesystem::path server;     // gaitforge-server
+  // The server sends its monitor client only the ground truth (--ground-truth-monitor, which a
+  // gaitforge-server of this build knows); a --monitor-log still holds the full scene.
+  bool ground_truth_monitor = false;
   std::filesystem::path agent;      // gaitforge-agent
   double startup_timeout_s = 20;    // until the server prints its ports
   double timeout_s = 300;           // until the agent has finished

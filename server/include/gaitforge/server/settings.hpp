@@ -121,6 +121,13 @@ struct MonitorLogSettings {
   double full_interval_s = 3.0;
 };
 
+// What live monitor frames carry (a monitor log always holds the full scene).
+struct MonitorStreamSettings {
+  // Only what a trial's ground truth reads: the game state, the ball and the robots, without the
+  // static scene (lights, field, goals, walls, flags, lines). gaitforge-trial asks for it.
+  bool ground_truth_only = false;
+};
+
 // --trials-on-stdin: a server that gaitforge-trial keeps for many trials, one after another.
 struct KeptSettings {
   bool trials_on_stdin = false;
@@ -136,6 +143,7 @@ struct Settings {
   RuleSettings rules;
   LogSettings log;
   MonitorLogSettings monitor_log;
+  MonitorStreamSettings monitor_stream;
   KeptSettings kept;
   std::uint64_t seed = 0;
 };
