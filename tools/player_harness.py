@@ -2,7 +2,7 @@
 """The player behaviour (gaitforge-agent --behaviour player) measured through a trainer client
 (gaitforge-watch on the server's monitor port: ground truth out, trainer commands in).
 
-  reach: time from PlayOn until the robot's torso centre is within 0.5 m (horizontally) of the
+  reach: time from the robot's placement (after PlayOn) until its torso centre is within 0.5 m (horizontally) of the
          ball centre, from each of the STARTS below (3-6 m from the ball in various directions,
          one 5 m away facing away from it); a fresh server per start. Prints each start's time
          and the median and worst; --json writes them.
@@ -11,13 +11,20 @@
          the longest time it lay on the ground (torso up axis > 60 deg from vertical or its
          centre below 0.2 m, as the fitness's fall) and how often it fell.
 
-Our server by default; --server-command runs another one (e.g. a real rcssserver3d, agent port
-3100 and monitor port 3200 fixed, in real time), started by the harness for each run.
+Our server by default; --server-command runs another one (e.g. a real rcssserver3d), started by
+the harness for each run, as tools/bench-carry-over.py does: {agent_port} and {monitor_port} in it
+become free ports (from --port-range when given; without placeholders 3100 and 3200), and the
+harness waits until the agent port accepts. The trainer's move is checked in the monitor stream
+and sent again (up to 3 times) when the robot is not where it was sent.
+
+  /usr/bin/python3 tools/player_harness.py reach --port-range 39200 39299 \
+      --server-command "rcssserver3d-sync --agent-port {agent_port} --server-port {monitor_port}"
 
   /usr/bin/python3 tools/player_harness.py reach [--bin build/bin] [--seed 1] [--json out.json]
   /usr/bin/python3 tools/player_harness.py game [--bin build/bin] [--seed 1] [--game-s 120] [--json out.json]
 """
 import argparse
+import importlib.util
 import json
 import math
 import os
@@ -30,7 +37,11 @@ import sys
 import threading
 import time
 
+TOOLS = os.path.dirname(os.path.abspath(__file__))
 REACH_M = 0.5
+# A trainer move counts as carried out when the torso is this close to where it was sent.
+MOVED_WITHIN_M = 0.2
+MOVE_TRIES = 3
 BALL = (0.0, 0.0)
 # (distance m, direction of the robot from the ball deg, robot's heading relative to facing the ball deg)
 STARTS = [  # the first is the issue's target start
@@ -76,12 +87,25 @@ class Watch:
         self.process.wait()
 
 
+def carry_over():
+    """tools/bench-carry-over.py as a module: how it picks ports for, starts and waits for another server."""
+    spec = importlib.util.spec_from_file_location("bench_carry_over", os.path.join(TOOLS, "bench-carry-over.py"))
+    module = importlib.util.module_from_spec(spec)
+    sys.path.insert(0, TOOLS)
+    spec.loader.exec_module(module)
+    return module
+
+
 def start_server(args, sync):
     if args.server_command:
-        server = subprocess.Popen(shlex.split(args.server_command), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                                  start_new_session=True)
-        time.sleep(args.server_start_s)
-        return server, 3100, 3200
+        other = carry_over()
+        argv, agent_port, monitor_port = other.server_argv(args.server_command, args.port_range)
+        server = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+        why = other.wait_until_accepting(server, agent_port, args.server_start_s)
+        if why is not None:
+            stop(server)
+            raise RuntimeError(why)
+        return server, agent_port, monitor_port
     command = [os.path.join(args.bin, "gaitforge-server"), "--agent-port", "0", "--server-port", "0", "--seed", str(args.seed)]
     if sync:
         command.append("--sync")
@@ -151,24 +175,41 @@ def reach_one(args, start, log):
             if time.monotonic() > deadline or agent.poll() is not None:
                 raise RuntimeError(f"the robot never showed in the monitor stream (agent exit {agent.poll()}; see --agent-log)")
         wait_frames(watch, 25)  # beamed and standing
-        # The trainer's rotation 0 faces +y (the body's forward axis); ours 0 faces +x.
-        watch.send(f"(agent (team Left) (unum 1) (move {x:.4f} {y:.4f} 0.4 {heading_deg - 90.0:.4f}))")
-        watch.send(f"(ball (pos {BALL[0]} {BALL[1]} 0.042) (vel 0 0 0))")
-        wait_frames(watch, 25)
-        watch.send("(playMode PlayOn)")
-        start_t = start_xy = reached_t = None
+        # Play on first: before kick-off the referee (ours and rcssserver3d's alike) moves a player
+        # out of the opponents' half and holds the ball at the centre, so a start at x > 0 would
+        # not be the one listed. The clock starts when the monitor shows the robot at its start.
+        moves = 0
+        placed = None
+        while placed is None:
+            if moves == MOVE_TRIES:
+                where = f"the torso at ({robot['torso'][0]:.2f}, {robot['torso'][1]:.2f})" if robot else "the robot not in the frame"
+                where += f", the ball at {frame['ball'][:2]}" if "ball" in frame else ", no ball"
+                where += f", play mode {frame['pm']}"
+                raise RuntimeError(f"the trainer's move to ({x:.2f}, {y:.2f}) was not carried out in {moves} tries ({where})")
+            watch.send("(playMode PlayOn)")  # again: a trainer command can be lost (seen on ours and on rcssserver3d)
+            # The trainer's rotation 0 faces +y (the body's forward axis); ours 0 faces +x.
+            watch.send(f"(agent (team Left) (unum 1) (move {x:.4f} {y:.4f} 0.4 {heading_deg - 90.0:.4f}))")
+            watch.send(f"(ball (pos {BALL[0]} {BALL[1]} 0.042) (vel 0 0 0))")
+            moves += 1
+            for _ in range(25):
+                frame = watch.next()
+                robot = own_robot(frame, 1)
+                if (frame["pm"] == "PlayOn" and robot is not None and "ball" in frame
+                        and math.hypot(robot["torso"][0] - x, robot["torso"][1] - y) <= MOVED_WITHIN_M
+                        and math.hypot(frame["ball"][0] - BALL[0], frame["ball"][1] - BALL[1]) <= MOVED_WITHIN_M):
+                    placed = frame
+                    break
+        start_t, start_xy, reached_t = placed["t"], (x, y), None
         fell = False
         closest_m = math.inf
         veer_m = 0.0
-        result = {"start": start}
+        result = {"start": start, "moves_sent": moves}
         while True:
             frame = watch.next()
             robot = own_robot(frame, 1)
             if frame["pm"] != "PlayOn" or robot is None or "ball" not in frame:
                 continue
             torso, ball = robot["torso"], frame["ball"]
-            if start_t is None:
-                start_t, start_xy = frame["t"], (torso[0], torso[1])
             elapsed = frame["t"] - start_t
             gap = math.hypot(torso[0] - ball[0], torso[1] - ball[1])
             if reached_t is None:
@@ -210,7 +251,15 @@ def reach(args):
     starts = [tuple(float(v) for v in text.split(",")) for text in args.start] if args.start else STARTS
     with open(args.agent_log, "w") as log:
         for start in starts:
-            result = reach_one(args, start, log)
+            for attempt in range(args.retries + 1):
+                try:
+                    result = reach_one(args, start, log)
+                    break
+                except (RuntimeError, queue.Empty) as e:  # e.g. a real server that sends no percept or frame
+                    print(f"start {start}: run {attempt + 1} gave no figures: {e}", flush=True)
+            else:
+                sys.exit(f"start {start}: no figures in {args.retries + 1} runs")
+            result["runs"] = attempt + 1
             results.append(result)
             shown = f"{result['time_s']:.2f} s" if result["time_s"] is not None else f"not within {args.timeout_s:g} s (closest {result['closest_m']} m)"
             if "fell_after" in result:
@@ -307,12 +356,18 @@ def main():
     parser.add_argument("--start", action="append", metavar="D,DIR,FACING",
                         help="reach: this start instead of the listed ones (repeatable): distance m, direction of the "
                              "robot from the ball deg, heading off facing the ball deg")
+    parser.add_argument("--retries", type=int, default=0,
+                        help="reach: run a start again on a fresh server this often when a run gives no figures")
     parser.add_argument("--hold-s", type=float, default=0.0,
                         help="reach: after reaching the ball, watch this much game time more (does it stop and stay up?)")
     parser.add_argument("--require", action="store_true", help="reach: exit 1 unless every start reached the ball (and, with --hold-s, stayed up within 0.5 m of it)")
     parser.add_argument("--game-s", type=float, default=120.0, help="game: seconds of real time after kick-off")
-    parser.add_argument("--server-command", help="start this server instead of ours (agent port 3100, monitor 3200)")
-    parser.add_argument("--server-start-s", type=float, default=3.0, help="seconds to wait for --server-command to listen")
+    parser.add_argument("--server-command",
+                        help="start this server instead of ours; {agent_port} and {monitor_port} become free ports (else 3100, 3200)")
+    parser.add_argument("--port-range", type=int, nargs=2, metavar=("LOW", "HIGH"),
+                        help="take {agent_port}/{monitor_port} from these ports (default: any free port)")
+    parser.add_argument("--server-start-s", type=float, default=20.0,
+                        help="seconds --server-command's agent port may take to accept")
     parser.add_argument("--agent-log", default=os.devnull, help="the agents' stderr goes here")
     parser.add_argument("--verbose-agents", action="store_true", help="the agents log their state changes (-v)")
     parser.add_argument("--json", help="write the figures here")
