@@ -201,9 +201,12 @@ TEST_F(AgentPlayerStates, ItSearchesTurnsTowardTheBallWalksAndFalls) {
   // Close: at the ball.
   cycle("PlayOn", std::pair{0.15, 2.0});
   EXPECT_EQ(player_->state(), PlayerState::at_ball);
-  // Lying on the back (the accelerometer's y reads +g): fallen, no get-up motion in the file.
-  for (int i = 0; i < 30; ++i) cycle("PlayOn", std::nullopt, {0.0, 9.81, 0.0});
+  // Lying on the back (the accelerometer's y reads +g): fallen, then, having lain 0.5 s, the
+  // file's back get-up.
+  for (int i = 0; i < 20; ++i) cycle("PlayOn", std::nullopt, {0.0, 9.81, 0.0});
   EXPECT_EQ(player_->state(), PlayerState::fallen);
+  for (int i = 0; i < 10; ++i) cycle("PlayOn", std::nullopt, {0.0, 9.81, 0.0});
+  EXPECT_EQ(player_->state(), PlayerState::getting_up);
   // A goal: hold still.
   cycle("Goal_Left");
   EXPECT_EQ(player_->state(), PlayerState::waiting);
