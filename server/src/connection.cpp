@@ -1,6 +1,7 @@
 #include "connection.hpp"
 
 #include <boost/asio/error.hpp>
+#include <boost/asio/post.hpp>
 #include <spdlog/spdlog.h>
 
 namespace gaitforge::server {
@@ -41,13 +42,16 @@ void Connection::when_ready(boost::asio::ip::tcp::socket::wait_type what, bool C
 }
 
 void Connection::arm_read() {
-  if (unprocessed_bytes_ > kMaxUnprocessedBytes) return;
-  when_ready(boost::asio::ip::tcp::socket::wait_read, &Connection::read_armed_, &Connection::read_and_rearm);
-}
-
-void Connection::read_and_rearm() {
-  read_available();
-  arm_read();
+  if (!open_ || read_armed_ || unprocessed_bytes_ > kMaxUnprocessedBytes) return;
+  read_armed_ = true;
+  // A read, not a wait for readability: Asio re-arms every wait with an epoll_ctl, while a read
+  // starts with a recv (the one that used to end each read loop with EAGAIN) and only then waits.
+  socket_.async_read_some(boost::asio::buffer(buffer_),
+                          [self = shared_from_this()](const boost::system::error_code& error, std::size_t n) {
+                            self->read_armed_ = false;
+                            if (error == boost::asio::error::operation_aborted || !self->open_) return;
+                            if (self->take(n, error)) self->arm_read();
+                          });
 }
 
 void Connection::read_available() {
@@ -55,39 +59,50 @@ void Connection::read_available() {
     boost::system::error_code error;
     const std::size_t n = socket_.read_some(boost::asio::buffer(buffer_), error);
     if (error == boost::asio::error::would_block || error == boost::asio::error::try_again) return;
-    if (error) {
-      if (decoder_.buffered_bytes() > 0) {
-        close(fmt::format("vanished in the middle of a frame ({} bytes of it received)", decoder_.buffered_bytes()));
-      } else {
-        // A peer that closes with our data unread resets the connection: still an ordinary exit.
-        const bool orderly = error == boost::asio::error::eof || error == boost::asio::error::connection_reset;
-        close(orderly ? "disconnected" : "connection lost: " + error.message(), orderly);
-      }
-      return;
-    }
-    decoder_.feed(std::string_view(buffer_.data(), n));
-    while (auto frame = decoder_.next()) {
-      frames_.emplace_back(*frame);
-      unprocessed_bytes_ += frame->size();
-    }
-    if (decoder_.failed()) {
-      close(fmt::format("{} (limit {} bytes) at stream byte {}", decoder_.error().message(),
-                        decoder_.max_frame_bytes(), *decoder_.error().offset()));
-      return;
-    }
-    if (decoder_.buffered_bytes() == 0) {
-      partial_since_.reset();
-    } else if (!partial_since_) {
-      partial_since_ = Clock::now();
-    }
+    if (!take(n, error)) return;
   }
+}
+
+bool Connection::take(std::size_t n, const boost::system::error_code& error) {
+  if (error) {
+    if (decoder_.buffered_bytes() > 0) {
+      close(fmt::format("vanished in the middle of a frame ({} bytes of it received)", decoder_.buffered_bytes()));
+    } else {
+      // A peer that closes with our data unread resets the connection: still an ordinary exit.
+      const bool orderly = error == boost::asio::error::eof || error == boost::asio::error::connection_reset;
+      close(orderly ? "disconnected" : "connection lost: " + error.message(), orderly);
+    }
+    return false;
+  }
+  decoder_.feed(std::string_view(buffer_.data(), n));
+  while (auto frame = decoder_.next()) {
+    frames_.emplace_back(*frame);
+    unprocessed_bytes_ += frame->size();
+  }
+  if (decoder_.failed()) {
+    close(fmt::format("{} (limit {} bytes) at stream byte {}", decoder_.error().message(),
+                      decoder_.max_frame_bytes(), *decoder_.error().offset()));
+    return false;
+  }
+  if (decoder_.buffered_bytes() == 0) {
+    partial_since_.reset();
+  } else if (!partial_since_) {
+    partial_since_ = Clock::now();
+  }
+  return true;
 }
 
 std::string Connection::take_frame() {
   std::string frame = std::move(frames_.front());
   frames_.pop_front();
+  const bool was_over_limit = unprocessed_bytes_ > kMaxUnprocessedBytes;
   unprocessed_bytes_ -= frame.size();
-  arm_read();
+  // Reading stopped above the limit starts again from the io_context: a read armed here could
+  // complete at once, its bytes waiting in the buffer for a handler while read_available()
+  // reads the bytes after them.
+  if (was_over_limit && unprocessed_bytes_ <= kMaxUnprocessedBytes) {
+    boost::asio::post(socket_.get_executor(), [self = shared_from_this()] { self->arm_read(); });
+  }
   return frame;
 }
 

@@ -67,7 +67,8 @@ class Connection : public std::enable_shared_from_this<Connection> {
   // Runs `then` once the socket is ready for `what`, unless that wait is already on (`armed`).
   void when_ready(boost::asio::ip::tcp::socket::wait_type what, bool Connection::*armed, void (Connection::*then)());
   void arm_read();
-  void read_and_rearm();
+  // Takes what a read returned (frames, or the end of the connection); false once closed.
+  bool take(std::size_t n, const boost::system::error_code& error);
   void flush();
 
   boost::asio::ip::tcp::socket socket_;
