@@ -86,17 +86,30 @@ class FramedSocket {
     return success();
   }
 
-  // Arms one read unless one is armed or input came; readable() tells once it came, and the
-  // decoder then holds it. A read, unlike a wait for readability, starts without a syscall once
-  // the last read took all there was (Asio re-arms a wait with epoll_ctl every time).
+  // Reads what the socket holds now, without blocking. A short read took all there was, so it
+  // is not followed by one more that would only return EAGAIN.
+  void read_available() {
+    while (!closed_) {
+      boost::system::error_code error;
+      const std::size_t n = socket_.read_some(asio::buffer(buffer_), error);
+      if (error == asio::error::would_block || error == asio::error::try_again) return;
+      if (n > 0) decoder_.feed(std::string_view(buffer_.data(), n));
+      if (error) {
+        closed_ = true;
+        close_reason_ = error == asio::error::eof ? "closed by the server" : error.message();
+        return;
+      }
+      if (n < buffer_.size()) return;
+    }
+  }
+
+  // Arms one wait for input unless one is armed or input came; readable() tells once it came.
   void watch_input() {
     if (watching_ || readable_ || closed_) return;
     watching_ = true;
-    socket_.async_read_some(asio::buffer(buffer_), [this](const boost::system::error_code& error, std::size_t n) {
+    socket_.async_wait(tcp::socket::wait_read, [this](const boost::system::error_code& error) {
       watching_ = false;
-      if (error == asio::error::operation_aborted) return;
-      readable_ = true;
-      if (!take(n, error) && n == buffer_.size()) read_available();
+      if (!error) readable_ = true;
     });
   }
   bool readable() const { return readable_; }
@@ -127,25 +140,6 @@ class FramedSocket {
     if (io_.stopped()) io_.restart();
     while (!finished) io_.run_one();
     return false;
-  }
-
-  // Feeds what a read returned to the decoder; true (and closed) when the read ended the stream.
-  bool take(std::size_t n, const boost::system::error_code& error) {
-    if (n > 0) decoder_.feed(std::string_view(buffer_.data(), n));
-    if (!error) return false;
-    closed_ = true;
-    close_reason_ = error == asio::error::eof ? "closed by the server" : error.message();
-    return true;
-  }
-
-  // Reads what the socket holds now, without blocking, until a short read took all there was.
-  void read_available() {
-    while (!closed_) {
-      boost::system::error_code error;
-      const std::size_t n = socket_.read_some(asio::buffer(buffer_), error);
-      if (error == asio::error::would_block || error == asio::error::try_again) return;
-      if (take(n, error) || n < buffer_.size()) return;
-    }
   }
 
   asio::io_context& io_;
@@ -241,15 +235,14 @@ class Session {
       }
       // A monitor frame is read as it comes, before the percept after it: what the trial sees
       // of the scene at each percept must not depend on which socket the kernel fills first.
-      // The monitor's read is armed first: when both already hold data, its handler runs first.
-      if (has_monitor_) monitor_.watch_input();
       agent_.watch_input();
+      if (has_monitor_) monitor_.watch_input();
       if (!agent_.readable() && !monitor_.readable()) {  // input may have come during a send's wait
         if (io_.stopped()) io_.restart();
         io_.run_one_for(deadline - now);
       }
-      agent_.take_readable();
-      monitor_.take_readable();
+      if (agent_.take_readable()) agent_.read_available();
+      if (monitor_.take_readable()) monitor_.read_available();
     }
     return success();
   }
