@@ -80,7 +80,7 @@ def stop(server):
 
 
 def run_agent_on_other_server(server_command, agent_program, params, fitness, seed, sync, startup_timeout, timeout_s,
-                              figures, port_range=None):
+                              figures, port_range=None, agent_args=()):
     """figures(fitness) of one trial of params by agent_program on a fresh other server, or a
     sentence saying why there are none."""
     argv, agent_port, monitor_port = server_argv(server_command, port_range)
@@ -93,7 +93,7 @@ def run_agent_on_other_server(server_command, agent_program, params, fitness, se
         if failure:
             return failure
         agent = [str(agent_program), "--port", str(agent_port), "--monitor-port", str(monitor_port),
-                 "--params", str(params), "--fitness-out", str(fitness), "--seed", str(seed)]
+                 "--params", str(params), "--fitness-out", str(fitness), "--seed", str(seed), *agent_args]
         if sync:
             agent.append("--sync")
         try:

@@ -66,7 +66,7 @@ def getup_figures(fitness):
 
 def run_ours(args, params, fitness, seed):
     result = subprocess.run([str(args.trial_program), "--params", str(params), "--fitness-out", str(fitness),
-                             "--seed", str(seed)], capture_output=True, text=True)
+                             "--seed", str(seed), "--robot-type", str(args.robot_type)], capture_output=True, text=True)
     if result.returncode != 0:
         last = (result.stderr or result.stdout).strip().splitlines()[-1:] or ["no output"]
         return f"trial failed: {last[0]}"
@@ -75,7 +75,8 @@ def run_ours(args, params, fitness, seed):
 
 def run_other(args, params, fitness, seed, other):
     return other.run_agent_on_other_server(args.server_command, args.agent_program, params, fitness, seed, args.sync,
-                                           args.startup_timeout, args.length_s * 10 + 60, getup_figures, args.port_range)
+                                           args.startup_timeout, args.length_s * 10 + 60, getup_figures, args.port_range,
+                                           ["--type", str(args.robot_type)])
 
 
 def main():
@@ -97,6 +98,7 @@ def main():
     parser.add_argument("--server-command", help="another SimSpark server to run the trials on instead of ours")
     parser.add_argument("--sync", action="store_true", help="the other server runs in agent sync mode")
     parser.add_argument("--startup-timeout", type=float, default=30.0, help="seconds for the other server to accept")
+    parser.add_argument("--robot-type", type=int, default=0, choices=range(5), help="heterogeneous NAO type (default 0)")
     parser.add_argument("--retries", type=int, default=0,
                         help="run a pose again this often when a run gives no figures (a server that stalls)")
     parser.add_argument("--port-range", type=int, nargs=2, metavar=("LOW", "HIGH"),
@@ -109,7 +111,7 @@ def main():
     other = carry_over() if args.server_command else None
     where = f"other server: {args.server_command}" if other else "gaitforge-server"
     print(f"{args.poses} poses per side, lay-down targets perturbed by up to {args.perturb_deg:g} deg, seeds "
-          f"{args.seed}..{args.seed + args.poses - 1}, {args.length_s:g} s per get-up; {where}\n")
+          f"{args.seed}..{args.seed + args.poses - 1}, {args.length_s:g} s per get-up, robot type {args.robot_type}; {where}\n")
     print("| side | motion | got up | median time (s) | worst time (s) | lying on (front/back/side/not) | not measured |")
     print("|---|---|---|---|---|---|---|")
     short = False

@@ -25,6 +25,9 @@ int main(int argc, char** argv) {
   app.add_option("--seed", request.seed, "simulator seed");
   app.add_option("--server", server, "server program (default: gaitforge-server beside this program)");
   app.add_option("--agent", agent, "agent program (default: gaitforge-agent beside this program)");
+  app.add_option("--robot-type", request.robot_type, "heterogeneous NAO type 0-4 of the agent (its --type)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 4));
   std::string worker;
   app.add_option("--worker", worker,
                  "run on this worker's kept server, reset to a fresh server's state for the trial "

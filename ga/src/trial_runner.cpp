@@ -105,6 +105,7 @@ Status run_agent(const TrialRequest& request, const ServerSide& server, const st
     agent_argv.insert(agent_argv.end(), {"--trace-out", request.trace_out.string()});
   }
   agent_argv.insert(agent_argv.end(), {"--seed", std::to_string(request.seed)});
+  if (request.robot_type != 0) agent_argv.insert(agent_argv.end(), {"--type", std::to_string(request.robot_type)});
   auto agent = ChildProcess::spawn({agent_argv, {}, {}, false, false});
   if (!agent) return Error{fmt::format("agent: {}", agent.error().message())};
   const ExitWatch agent_exit(agent->pid());

@@ -54,6 +54,15 @@ TEST_F(ga_trial, RunsTheAgentAgainstTheServersPortsAndLeavesTheFitness) {
                                   (dir_.path() / "trace.csv").string() + " --seed 7\n");
 }
 
+// The default type 0 adds nothing (above); another is the agent's --type, and a type past 4 is refused.
+TEST_F(ga_trial, ARobotTypeIsPassedToTheAgent) {
+  const ProgramRun run = trial({"--robot-type", "4"});
+  ASSERT_TRUE(run.exit.success()) << run.output;
+  EXPECT_EQ(args_of("agent"), "--port 3100 --monitor-port 3200 --params " + (dir_.path() / "params.toml").string() +
+                                  " --fitness-out " + fitness().string() + " --seed 7 --type 4\n");
+  EXPECT_FALSE(trial({"--robot-type", "5"}).exit.success());
+}
+
 TEST_F(ga_trial, MonitorLogIsPassedToTheServer) {
   const std::string log = (dir_.path() / "trial.monitor.log").string();
   const ProgramRun run = trial({"--monitor-log", log});

@@ -23,6 +23,7 @@ struct TrialRequest {
   // gaitforge-server of this build knows); a --monitor-log still holds the full scene.
   bool ground_truth_monitor = false;
   std::filesystem::path agent;      // gaitforge-agent
+  int robot_type = 0;               // the agent's --type (heterogeneous NAO 0-4)
   double startup_timeout_s = 20;    // until the server prints its ports
   double timeout_s = 300;           // until the agent has finished
 };
