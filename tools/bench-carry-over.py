@@ -2,6 +2,10 @@
 """Carry-over check: runs each walking gait on gaitforge-server (through gaitforge-trial, as
 tools/compare_gaits.py does) and on another SimSpark server started by the command given, and
 prints forward speed, largest heading drift and falls on both, with the speed ratio other/ours.
+For a curve (a gait whose [trial] commands a yaw rate) the speed compared is the speed along the
+arc instead: its forward speed along the start heading measures how far it turned as much as how
+fast it walked (on a turn of about 110 deg over 20 s, 10 deg more moves it about 15 % less along
+that heading).
 Exits 1 if a ratio is below --min-ratio, a run gave no figures, or a gait falls on the other
 server only (its speed there is over the seconds before the fall, so the ratio alone would pass
 a gait that does not keep walking).
@@ -14,12 +18,14 @@ gaitforge-agent connects to it with --port/--monitor-port, so the trial (placeme
 ball, ground truth) is the same as gaitforge-trial's. Without --sync the other server is
 assumed to run in real time: each gait takes its length of wall-clock time."""
 import argparse
+import math
 import shlex
 import socket
 import subprocess
 import sys
 import tempfile
 import time
+import tomllib
 from pathlib import Path
 
 from compare_gaits import WALKING_GAITS, run_walk_trial, trial_params, walk_figures
@@ -111,26 +117,44 @@ def run_agent_on_other_server(server_command, agent_program, params, fitness, se
 def run_on_other_server(args, params, fitness):
     """The walk figures of params on a fresh other server, or a sentence saying why there are none."""
     return run_agent_on_other_server(args.server_command, args.agent_program, params, fitness, args.seed, args.sync,
-                                     args.startup_timeout, args.length * 10 + 60, walk_figures)
+                                     args.startup_timeout, args.length * 10 + 60, walk_figures, args.port_range)
 
 
-def cells(figures):
+def is_curve(params):
+    """True if the params file's [trial] commands a yaw rate (heading control walking a curve)."""
+    with open(params, "rb") as f:
+        return tomllib.load(f).get("trial", {}).get("commanded_yaw_rate_deg_s", 0.0) != 0.0
+
+
+def arc_speed_m_s(figures):
+    """Speed along the circular arc from the start to the end position that turns the heading by
+    heading_drift_deg: the straight-line speed times (theta / 2) / sin(theta / 2)."""
+    half_rad = math.radians(figures["heading_drift_deg"]) / 2
+    stretch = half_rad / math.sin(half_rad) if abs(half_rad) > 1e-9 else 1.0
+    return figures["speed_m_s"] * stretch
+
+
+def compared_speed(figures, curve):
+    return arc_speed_m_s(figures) if curve else figures["forward_speed_m_s"]
+
+
+def cells(figures, curve):
     if isinstance(figures, str):
         return [figures, "", ""]
     fell = f"yes, at {figures['fell_at_s']:.1f} s" if figures["fell"] else "no"
-    return [f"{figures['forward_speed_m_s']:.3f}", f"{figures['heading_drift_max_deg']:.1f}", fell]
+    return [f"{compared_speed(figures, curve):.3f}", f"{figures['heading_drift_max_deg']:.1f}", fell]
 
 
-def speed_ratio(ours, other):
-    """other/ours forward speed, or None where either run gave no figures or ours does not walk forward."""
-    if isinstance(ours, str) or isinstance(other, str) or ours["forward_speed_m_s"] <= 0:
+def speed_ratio(ours, other, curve=False):
+    """other/ours compared speed, or None where either run gave no figures or ours does not walk forward."""
+    if isinstance(ours, str) or isinstance(other, str) or compared_speed(ours, curve) <= 0:
         return None
-    return other["forward_speed_m_s"] / ours["forward_speed_m_s"]
+    return compared_speed(other, curve) / compared_speed(ours, curve)
 
 
-def shortfall(ours, other, min_ratio):
+def shortfall(ours, other, min_ratio, curve=False):
     """None if the gait carries over to the other server, else why not."""
-    ratio = speed_ratio(ours, other)
+    ratio = speed_ratio(ours, other, curve)
     if ratio is None:
         return "not measured"
     if other["fell"] and not ours["fell"]:
@@ -146,6 +170,8 @@ def main():
     parser.add_argument("--server-command", required=True,
                         help="starts the other server; {agent_port} and {monitor_port} become free ports")
     parser.add_argument("--sync", action="store_true", help="the other server runs in agent sync mode")
+    parser.add_argument("--port-range", type=int, nargs=2, metavar=("LOW", "HIGH"),
+                        help="take {agent_port} and {monitor_port} from these ports (default: any free ports)")
     parser.add_argument("--min-ratio", type=float, default=0.9, help="lowest speed ratio other/ours (default 0.9)")
     parser.add_argument("--trial-program", type=Path, default=Path("build/bin/gaitforge-trial"))
     parser.add_argument("--agent-program", type=Path, default=Path("build/bin/gaitforge-agent"))
@@ -172,12 +198,14 @@ def main():
             params.write_text(trial_params(gait, args.length, args.start, args.ball))
             ours = run_walk_trial(args.trial_program, params, Path(scratch) / f"{i}.ours.toml", args.seed)
             other = run_on_other_server(args, params, Path(scratch) / f"{i}.other.toml")
-            ratio = speed_ratio(ours, other)
-            why = shortfall(ours, other, args.min_ratio)
+            curve = is_curve(params)
+            ratio = speed_ratio(ours, other, curve)
+            why = shortfall(ours, other, args.min_ratio, curve)
             if why:
                 short.append(f"{gait} ({why})")
             shown = "n/a" if ratio is None else f"{ratio:.3f}"
-            print("| " + " | ".join([str(gait), *cells(ours), *cells(other), shown]) + " |", flush=True)
+            name = f"{gait} (curve: speed along the arc)" if curve else str(gait)
+            print("| " + " | ".join([name, *cells(ours, curve), *cells(other, curve), shown]) + " |", flush=True)
     if short:
         print(f"\nnot carried over (speed ratio below {args.min_ratio:g}, not measured, or a fall on the other "
               f"server only): {', '.join(short)}")

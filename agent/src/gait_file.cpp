@@ -32,12 +32,14 @@ std::vector<double> read_genes(const Reader& reader, const toml::table& genes, c
 }
 
 TrialSettings read_trial(const Reader& reader, const toml::table& table) {
-  reader.only_keys(table, "trial", {"length_s", "ramp_s", "start", "ball", "commanded_yaw_rate_deg_s", "fall_penalty", "seed"});
+  reader.only_keys(table, "trial", {"length_s", "ramp_s", "settle_s", "start", "ball", "commanded_yaw_rate_deg_s", "fall_penalty", "seed"});
   TrialSettings trial;
   trial.length_s = reader.number_in(table, "trial", "length_s", trial.length_s);
   if (trial.length_s <= 0.0) reader.fail(table.get("length_s"), "trial.length_s", "must be > 0 s");
   trial.ramp_s = reader.number_in(table, "trial", "ramp_s", trial.ramp_s);
   if (trial.ramp_s < 0.0) reader.fail(table.get("ramp_s"), "trial.ramp_s", "must be >= 0 s");
+  trial.settle_s = reader.number_in(table, "trial", "settle_s", trial.settle_s);
+  if (trial.settle_s < 0.0) reader.fail(table.get("settle_s"), "trial.settle_s", "must be >= 0 s");
   trial.fall_penalty = reader.number_in(table, "trial", "fall_penalty", trial.fall_penalty);
   trial.commanded_yaw_rate_deg_s = reader.number_in(table, "trial", "commanded_yaw_rate_deg_s", trial.commanded_yaw_rate_deg_s);
   if (const toml::node* start = table.get("start")) {

@@ -47,6 +47,7 @@ std::string_view to_string(Phase phase) {
     case Phase::awaiting_init: return "init";
     case Phase::awaiting_body: return "await-body";
     case Phase::placing: return "place";
+    case Phase::settling: return "settle";
     case Phase::awaiting_play_mode: return "await-play";
     case Phase::ramp: return "ramp";
     case Phase::gait: return "gait";
@@ -187,13 +188,17 @@ Status Trial::advance(CycleOutput& out) {
         return success();
       }
       placed_at_s_ = now_s_;
+      enter(Phase::settling);
+      [[fallthrough]];
+    }
+    case Phase::settling:
+      if (now_s_ - placed_at_s_ + 1e-9 < config_.gait.trial.settle_s) return success();
       if (config_.gait.fitness.kind == FitnessKind::getup) {
         start_getup(out);
       } else {
         start_motion();
       }
       return success();
-    }
     case Phase::awaiting_play_mode:
       if (may_move_in(play_mode_)) {
         placed_at_s_ = now_s_;
@@ -288,7 +293,7 @@ void Trial::finish() {
 }
 
 double Trial::trial_time_s() const {
-  const bool placed = phase_ == Phase::ramp || phase_ == Phase::gait || phase_ == Phase::getup || phase_ == Phase::done;
+  const bool placed = phase_ == Phase::settling || phase_ == Phase::ramp || phase_ == Phase::gait || phase_ == Phase::getup || phase_ == Phase::done;
   return placed ? now_s_ - placed_at_s_ : -1.0;
 }
 

@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -306,6 +307,22 @@ TEST_F(AgentEndToEnd, FromAPerturbedStartTheHeadingFeedbackEndsStraighter) {
   EXPECT_LT(std::abs(*closed["heading_drift_max_deg"].value<double>()), std::abs(*open["heading_drift_max_deg"].value<double>()));
   EXPECT_EQ(closed["fell"].value<bool>(), false);
   EXPECT_GT(*closed["forward_speed_m_s"].value<double>(), 0.7);
+}
+
+TEST_F(AgentEndToEnd, TheShippedCurvesTurnTheirWayAfterStandingStillForTheirSettleTime) {
+  for (const auto& [name, sign] : {std::pair{"curve-left.toml", 1.0}, std::pair{"curve-right.toml", -1.0}}) {
+    ASSERT_EQ(run_agent(kGaits / name, {"--trial", "10"}), 0) << slurp(dir_ / "agent.err");
+    const toml::table f = fitness();
+    EXPECT_EQ(f["fell"].value<bool>(), false) << name;
+    EXPECT_GT(sign * *f["turn_rate_deg_s"].value<double>(), 4.0) << name;  // commanding 5 deg/s: 4.7 and 5.6
+    EXPECT_NEAR(*f["sim_time_s"].value<double>(), 12.0, 0.03) << name;     // 1 s settle + 1 s ramp + 10 s gait
+    // 50 percepts standing still after the placement, then the ramp.
+    std::ifstream trace(dir_ / "trace.csv");
+    int settle_rows = 0;
+    for (std::string row; std::getline(trace, row);) settle_rows += row.find(",settle,") != std::string::npos ? 1 : 0;
+    EXPECT_EQ(settle_rows, 50) << name;
+    restart_server();
+  }
 }
 
 TEST_F(AgentEndToEnd, ServerGoingAwayIsAnErrorNotAHang) {

@@ -96,6 +96,7 @@ TEST(AgentGaitFile, BadFilesNameFileLineAndKey) {
   EXPECT_EQ(error_of(std::string(kGenes) + "[trial]\nstart = [1, 2]\n"), "bad.toml:22: trial.start: expected 3 numbers, found 2");
   EXPECT_EQ(error_of(std::string(kGenes) + "[trial]\nlenght_s = 3\n"), "bad.toml:22: trial.lenght_s: unknown key");
   EXPECT_EQ(error_of(std::string(kGenes) + "[trial]\nramp_s = -1\n"), "bad.toml:22: trial.ramp_s: must be >= 0 s");
+  EXPECT_EQ(error_of(std::string(kGenes) + "[trial]\nsettle_s = -0.5\n"), "bad.toml:22: trial.settle_s: must be >= 0 s");
   std::string missing(kGenes);
   missing.replace(missing.find("A4 = 1\n"), 7, "");
   EXPECT_EQ(error_of(missing), "bad.toml:1: genes.A4: missing gene");

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -120,13 +121,19 @@ GaitFile straight_gait_in(const std::string& family, const std::vector<double>& 
   return shipped_genes_in("paper-19-sym-straight.toml", family, kGains, gains);
 }
 
-TEST(AgentHeadingControl, TheHeadingFamilyIsPaper19SymWithItsGainsBeforeThePeriod) {
-  const Expected<GaitFamily> open = load_gait_family(kFamilies / "paper-19-sym.toml");
-  const Expected<GaitFamily> closed = load_gait_family(kFamilies / "paper-19-sym-heading.toml");
+// The closed family's genes are the open family's with `gains` inserted before the period T.
+void expect_gains_before_the_period(const std::string& open_family, const std::string& closed_family,
+                                    std::span<const char* const> gains) {
+  const Expected<GaitFamily> open = load_gait_family(kFamilies / open_family);
+  const Expected<GaitFamily> closed = load_gait_family(kFamilies / closed_family);
   ASSERT_TRUE(open.ok() && closed.ok()) << (closed.ok() ? "" : closed.error().message());
   std::vector<std::string> expected = open->genes;
-  expected.insert(expected.end() - 1, std::begin(kGains), std::end(kGains));
+  expected.insert(expected.end() - 1, gains.begin(), gains.end());
   EXPECT_EQ(closed->genes, expected);
+}
+
+TEST(AgentHeadingControl, TheHeadingFamilyIsPaper19SymWithItsGainsBeforeThePeriod) {
+  expect_gains_before_the_period("paper-19-sym.toml", "paper-19-sym-heading.toml", kGains);
   const GaitFile a = straight_gait_in("paper-19-sym.toml", {});
   const GaitFile b = straight_gait_in("paper-19-sym-heading.toml", {0.1, 0.0, -0.2, 0.3, 1.0});
   ASSERT_EQ(a.gait.joints.size(), b.gait.joints.size());
@@ -166,6 +173,24 @@ TEST(AgentHeadingControl, AllGainsZeroCommandsTheOpenLoopGaitBitForBit) {
     differing += open[k] != closed[k] ? 1 : 0;
   }
   EXPECT_GT(differing, 90);
+}
+
+TEST(AgentHeadingControl, TheWalk2hHeadingFamilyIsWalk2hWithItsHipRollGainsBeforeThePeriod) {
+  const char* const gains[] = {"K_heading_hip_roll", "K_heading_rate_hip_roll", "P_heading_average"};
+  expect_gains_before_the_period("walk-2h.toml", "walk-2h-heading.toml", gains);
+  const GaitFile steered = shipped_genes_in("walk-2h-best.toml", "walk-2h-heading.toml", gains, {0.15, 0.05, 1.0});
+  ASSERT_EQ(steered.heading.terms.size(), 2u);
+  EXPECT_EQ(steered.heading.terms[0].joint, nao::JointId::l_hip_roll);
+  EXPECT_EQ(steered.heading.terms[1].joint, nao::JointId::r_hip_roll);
+  EXPECT_EQ(steered.heading.terms[1].gain_deg_per_deg, 0.15);
+  EXPECT_EQ(steered.heading.terms[1].rate_gain_deg_per_deg_s, 0.05);
+  EXPECT_EQ(steered.heading.average_window_s, steered.gait.period_s);
+  // All gains 0: walk-2h's hinge commands bit for bit, with the gyro reading a steady turn.
+  GaitFile zero = shipped_genes_in("walk-2h-best.toml", "walk-2h-heading.toml", gains, {0.0, 0.0, 1.0});
+  zero.trial.commanded_yaw_rate_deg_s = 5.0;
+  const GaitFile walk = shipped_genes_in("walk-2h-best.toml", "walk-2h.toml", {}, {});
+  EXPECT_EQ(commanded_frames(walk, 120, 8.0), commanded_frames(zero, 120, 8.0));
+  EXPECT_NE(commanded_frames(walk, 120, 8.0), commanded_frames(steered, 120, 8.0));
 }
 
 }  // namespace

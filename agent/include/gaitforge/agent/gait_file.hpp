@@ -24,6 +24,9 @@ namespace gaitforge::agent {
 struct TrialSettings {
   double length_s = 10.0;  // simulated seconds of gait after the ramp
   double ramp_s = 1.0;     // start pose -> gait pose at t = 0
+  // Seconds the placed robot stands before the ramp: it lands and comes to rest first, so the
+  // ramp starts from the same still stand on every server, whenever its monitor shows the move.
+  double settle_s = 0.0;
   double start_x_m = -13.0;
   double start_y_m = 0.0;
   double start_yaw_deg = 0.0;  // 0 faces global +x, counter-clockwise seen from above

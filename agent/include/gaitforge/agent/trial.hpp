@@ -42,7 +42,7 @@ struct AgentConfig {
 };
 
 // getup: a get-up trial's lay-down, settling and get-up (getup_sequence.hpp) instead of ramp and gait.
-enum class Phase { awaiting_first_percept, awaiting_init, awaiting_body, placing, awaiting_play_mode, ramp, gait, getup, done };
+enum class Phase { awaiting_first_percept, awaiting_init, awaiting_body, placing, settling, awaiting_play_mode, ramp, gait, getup, done };
 std::string_view to_string(Phase phase);
 
 // Give up on the server after this many percepts without the awaited event (and kInitTimeoutCycles).
