@@ -4,6 +4,7 @@
 from the exact start of [trial] (docs/RESULTS.md: heading drift depends on the start).
 With --pose-seed, each start runs once per [trial] seed given: a get-up trial draws its
 perturbed lying pose from that seed, so a get-up motion scores well only if it gets up from each.
+With --robot-type N every trial runs the agent as NAO type N (a get-up evolved for that type).
 
   command = ["/usr/bin/python3", "tools/multi_start_trial.py", "--params", "{params}",
              "--fitness-out", "{fitness}", "--seed", "{seed}", "--trial-program", "{bindir}/gaitforge-trial",
@@ -59,6 +60,8 @@ def main():
                         help="a start offset (repeatable; --start=-0.1,0,2 for a negative one; default 0,0,0)")
     parser.add_argument("--pose-seed", action="append", type=int, metavar="SEED",
                         help="run each start once per [trial] seed (repeatable): a get-up trial's lying pose")
+    parser.add_argument("--robot-type", type=int, default=0, choices=range(5),
+                        help="run every trial as this heterogeneous NAO type (gaitforge-trial --robot-type)")
     parser.add_argument("--combine", choices=["mean", "worst"], default="mean",
                         help="the fitness written: the mean over the starts, or the worst (largest)")
     args = parser.parse_args()
@@ -72,7 +75,8 @@ def main():
             params = args.params.with_name(f"{name}.params.toml")
             fitness = args.params.with_name(f"{name}.fitness.toml")
             params.write_text(moved if pose_seed is None else reseeded_params(moved, pose_seed))
-            run = subprocess.run([args.trial_program, "--params", str(params), "--fitness-out", str(fitness), "--seed", args.seed])
+            run = subprocess.run([args.trial_program, "--params", str(params), "--fitness-out", str(fitness), "--seed", args.seed,
+                                  "--robot-type", str(args.robot_type)])
             if run.returncode != 0:
                 sys.exit(f"multi_start_trial: the trial {name} ({start}) exited {run.returncode}")
             with open(fitness, "rb") as f:

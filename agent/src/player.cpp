@@ -162,7 +162,8 @@ void Player::recover() {
   }
   upright_since_s_.reset();
   // Lying on the front, the body's forward axis points down: the accelerometer's y reads -g.
-  const std::optional<KeyframeMotion>& motion = smoothed_acc_.y() < 0.0 ? config_.file.getup_front : config_.file.getup_back;
+  const GetupMotions& getups = config_.file.getup_of_type(config_.robot_type);
+  const std::optional<KeyframeMotion>& motion = smoothed_acc_.y() < 0.0 ? getups.front : getups.back;
   if (motion && now_s_ - state_started_at_s_ >= kLieBeforeGettingUpS) {
     getup_.start(*motion, now_s_, measured_deg_);
     enter(PlayerState::getting_up);

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include <fmt/format.h>
+
 #include "toml_reader.hpp"
 
 namespace gaitforge::agent {
@@ -18,15 +20,23 @@ GaitFile read_gait(const Reader& reader, const toml::table& gaits, std::string_v
   return std::move(*gait);
 }
 
-// A keyframe motion a [motions] key names, if the key is there.
-std::optional<KeyframeMotion> read_motion(const Reader& reader, const toml::table& motions, std::string_view key,
-                                          const std::filesystem::path& base_dir) {
-  if (!motions.contains(key)) return std::nullopt;
-  const std::filesystem::path path = base_dir / reader.string_in(motions, "motions", key);
+// The keyframe motion a key of the motions table `name` names (its key is there).
+KeyframeMotion read_motion(const Reader& reader, const toml::table& motions, std::string_view name, std::string_view key,
+                           const std::filesystem::path& base_dir) {
+  const std::filesystem::path path = base_dir / reader.string_in(motions, name, key);
   Expected<GaitFile> file = load_gait_file(path);
-  if (!file.ok()) reader.fail(motions.get(key), Reader::qualified("motions", key), file.error().message());
-  if (!file->motion) reader.fail(motions.get(key), Reader::qualified("motions", key), "not a keyframe motion (a gait?)");
+  if (!file.ok()) reader.fail(motions.get(key), Reader::qualified(name, key), file.error().message());
+  if (!file->motion) reader.fail(motions.get(key), Reader::qualified(name, key), "not a keyframe motion (a gait?)");
   return std::move(*file->motion);
+}
+
+// The get-ups a motions table `name` names, each side it leaves out as in `fallback`.
+GetupMotions read_getups(const Reader& reader, const toml::table& motions, std::string_view name, const GetupMotions& fallback,
+                         const std::filesystem::path& base_dir) {
+  GetupMotions getups = fallback;
+  if (motions.contains("getup_front")) getups.front = read_motion(reader, motions, name, "getup_front", base_dir);
+  if (motions.contains("getup_back")) getups.back = read_motion(reader, motions, name, "getup_back", base_dir);
+  return getups;
 }
 
 double positive_in(const Reader& reader, const toml::table& table, std::string_view name, std::string_view key, double fallback) {
@@ -59,9 +69,15 @@ Expected<PlayerFile> load_player_file(const std::filesystem::path& path) {
     file.turn_right = read_gait(reader, gaits, "turn_right", base_dir);
 
     const toml::table& motions = table_in(reader, root, "motions");
-    reader.only_keys(motions, "motions", {"getup_front", "getup_back"});
-    file.getup_front = read_motion(reader, motions, "getup_front", base_dir);
-    file.getup_back = read_motion(reader, motions, "getup_back", base_dir);
+    reader.only_keys(motions, "motions", {"getup_front", "getup_back", "type0", "type1", "type2", "type3", "type4"});
+    const GetupMotions every_type = read_getups(reader, motions, "motions", {}, base_dir);
+    for (int type = 0; type < nao::kRobotTypeCount; ++type) {
+      const std::string key = fmt::format("type{}", type);
+      const std::string name = Reader::qualified("motions", key);
+      const toml::table& of_type = table_in(reader, motions, key);
+      reader.only_keys(of_type, name, {"getup_front", "getup_back"});
+      file.getup[static_cast<std::size_t>(type)] = read_getups(reader, of_type, name, every_type, base_dir);
+    }
 
     const toml::table& approach = table_in(reader, root, "approach");
     reader.only_keys(approach, "approach",

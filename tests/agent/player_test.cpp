@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -98,6 +100,43 @@ TEST(AgentPlayerFile, TheDefaultLoadsAndBadValuesNameFileLineAndKey) {
   bad = write(gaits + "[motions]\ngetup_front = \"" + (kPlayer.parent_path() / "../gaits/walk-2h-best.toml").string() + "\"\n");
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message().find("not a keyframe motion"), std::string::npos) << bad.error().message();
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AgentPlayerFile, ARobotTypesOwnGetupsReplaceOnlyTheSidesItNames) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gaitforge-player-getups-test";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path configs = kPlayer.parent_path().parent_path();
+  auto quoted = [&](const std::string& relative) { return "\"" + (configs / relative).string() + "\"\n"; };
+  std::ofstream(dir / "p.toml") << "[gaits]\nwalk = " << quoted("gaits/walk-2h-best.toml")
+                                << "turn_left = " << quoted("gaits/turn-left-best.toml")
+                                << "turn_right = " << quoted("gaits/turn-right-best.toml")
+                                << "[motions]\ngetup_front = " << quoted("motions/getup-front.toml")
+                                << "getup_back = " << quoted("motions/getup-back.toml")
+                                << "[motions.type3]\ngetup_back = " << quoted("motions/lay-down-back.toml");
+  const Expected<PlayerFile> file = load_player_file(dir / "p.toml");
+  ASSERT_TRUE(file.ok()) << file.error().message();
+  const KeyframeMotion front = *load_gait_file(configs / "motions/getup-front.toml")->motion;
+  const KeyframeMotion back = *load_gait_file(configs / "motions/getup-back.toml")->motion;
+  const KeyframeMotion lay_down_back = *load_gait_file(configs / "motions/lay-down-back.toml")->motion;
+  auto same = [](const std::optional<KeyframeMotion>& motion, const KeyframeMotion& expected) {
+    if (!motion || motion->keyframes.size() != expected.keyframes.size()) return false;
+    for (std::size_t i = 0; i < expected.keyframes.size(); ++i) {
+      if (motion->keyframes[i].duration_s != expected.keyframes[i].duration_s) return false;
+    }
+    return true;
+  };
+  ASSERT_NE(back.keyframes.size(), lay_down_back.keyframes.size());  // so that `same` tells them apart
+  for (int type = 0; type < nao::kRobotTypeCount; ++type) {
+    EXPECT_TRUE(same(file->getup_of_type(type).front, front)) << "type " << type;
+    EXPECT_TRUE(same(file->getup_of_type(type).back, type == 3 ? lay_down_back : back)) << "type " << type;
+  }
+  EXPECT_THROW(static_cast<void>(file->getup_of_type(nao::kRobotTypeCount)), std::out_of_range);
+
+  std::ofstream(dir / "p.toml", std::ios::app) << "getup_side = " << quoted("motions/getup-back.toml");
+  const Expected<PlayerFile> bad = load_player_file(dir / "p.toml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message().find("motions.type3.getup_side: unknown key"), std::string::npos) << bad.error().message();
   std::filesystem::remove_all(dir);
 }
 

@@ -3,11 +3,13 @@
 // relative to the file. agent/README.md lists the keys.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <optional>
 
 #include "gaitforge/agent/gait_file.hpp"
 #include "gaitforge/error/expected.hpp"
+#include "gaitforge/nao/joints.hpp"
 
 namespace gaitforge::agent {
 
@@ -28,16 +30,24 @@ struct HeadSettings {
   double search_turn_after_s = 3.0;   // searching this long without the ball: turn the body too
 };
 
+// Keyframe motions (configs/motions/*.toml) that get up from lying on the front and on the back;
+// without one the fallen player lies still until it is upright again.
+struct GetupMotions {
+  std::optional<KeyframeMotion> front;
+  std::optional<KeyframeMotion> back;
+};
+
 struct PlayerFile {
   GaitFile walk;
   GaitFile turn_left;
   GaitFile turn_right;
-  // [motions]: keyframe motions (configs/motions/*.toml) that get up from lying on the front and
-  // on the back; without one the fallen player lies still until it is upright again.
-  std::optional<KeyframeMotion> getup_front;
-  std::optional<KeyframeMotion> getup_back;
+  // Per robot type: [motions] getup_front/getup_back, or [motions.typeN]'s for type N (another
+  // type's limbs or toes need another motion); a side [motions.typeN] leaves out is [motions]'.
+  std::array<GetupMotions, nao::kRobotTypeCount> getup;
   ApproachSettings approach;
   HeadSettings head;
+
+  const GetupMotions& getup_of_type(int robot_type) const { return getup.at(static_cast<std::size_t>(robot_type)); }
 };
 
 Expected<PlayerFile> load_player_file(const std::filesystem::path& path);
