@@ -256,15 +256,16 @@ TEST_F(AgentEndToEnd, TheShippedGetupMotionGetsUpFromTheFront) {
 
 // A robot type's own get-ups (configs/player/default.toml [motions.typeN]), each run as its type.
 TEST_F(AgentEndToEnd, TheShippedGetupsOfOtherRobotTypesGetUp) {
-  const std::vector<std::pair<std::string, std::string>> motions{{"getup-front-type1.toml", "1"}};
+  const std::vector<std::pair<std::string, std::string>> motions{
+      {"getup-front-type1.toml", "1"}, {"getup-front-type1.toml", "3"}, {"getup-front-type1.toml", "4"}};
   for (const auto& [motion, type] : motions) {
-    if (motion != motions.front().first) restart_server();
+    if (&motion != &motions.front().first) restart_server();
     ASSERT_EQ(run_agent(fs::path(GAITFORGE_SOURCE_DIR) / "configs" / "motions" / motion, {"--type", type}), 0)
-        << motion << ": " << slurp(dir_ / "agent.err");
+        << motion << " as type " << type << ": " << slurp(dir_ / "agent.err");
     const toml::table f = fitness();
-    EXPECT_EQ(f["got_up"].value<bool>(), true) << motion;
-    EXPECT_LT(*f["getup_time_s"].value<double>(), 5.0) << motion;  // 3.40 s and less when shipped
-    EXPECT_GT(*f["uprightness_end"].value<double>(), 0.95) << motion;
+    EXPECT_EQ(f["got_up"].value<bool>(), true) << motion << " as type " << type;
+    EXPECT_LT(*f["getup_time_s"].value<double>(), 5.0) << motion << " as type " << type;  // 3.40-3.48 s when shipped
+    EXPECT_GT(*f["uprightness_end"].value<double>(), 0.95) << motion << " as type " << type;
   }
 }
 
