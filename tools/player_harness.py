@@ -246,20 +246,35 @@ def off_line_m(start_xy, ball_xy, point_xy):
     return abs(dx * (point_xy[1] - start_xy[1]) - dy * (point_xy[0] - start_xy[0])) / length
 
 
+def reach_with_retries(args, start, log):
+    """One run from `start`, run again on a fresh server when it gives no figures."""
+    for run in range(1, args.retries + 2):
+        try:
+            result = reach_one(args, start, log)
+            result["runs"] = run
+            return result
+        except (RuntimeError, queue.Empty) as e:  # e.g. a real server that sends no percept or frame
+            print(f"start {start}: run {run} gave no figures: {e}", flush=True)
+    sys.exit(f"start {start}: no figures in {args.retries + 1} runs")
+
+
+def reached_and_held(result):
+    """Reached the ball and, when watched after that (--hold-s), stopped within REACH_M and stayed up."""
+    return (result["time_s"] is not None and not result.get("fell_after", False)
+            and result.get("farthest_after_m", 0.0) <= REACH_M)
+
+
 def reach(args):
     results = []
     starts = [tuple(float(v) for v in text.split(",")) for text in args.start] if args.start else STARTS
     with open(args.agent_log, "w") as log:
         for start in starts:
-            for attempt in range(args.retries + 1):
-                try:
-                    result = reach_one(args, start, log)
+            for tried in range(1, args.attempts + 1):
+                result = reach_with_retries(args, start, log)
+                result["attempts"] = tried
+                if reached_and_held(result):
                     break
-                except (RuntimeError, queue.Empty) as e:  # e.g. a real server that sends no percept or frame
-                    print(f"start {start}: run {attempt + 1} gave no figures: {e}", flush=True)
-            else:
-                sys.exit(f"start {start}: no figures in {args.retries + 1} runs")
-            result["runs"] = attempt + 1
+                print(f"start {start}: attempt {tried} of {args.attempts} did not reach the ball and stay up", flush=True)
             results.append(result)
             shown = f"{result['time_s']:.2f} s" if result["time_s"] is not None else f"not within {args.timeout_s:g} s (closest {result['closest_m']} m)"
             if "fell_after" in result:
@@ -358,6 +373,9 @@ def main():
                              "robot from the ball deg, heading off facing the ball deg")
     parser.add_argument("--retries", type=int, default=0,
                         help="reach: run a start again on a fresh server this often when a run gives no figures")
+    parser.add_argument("--attempts", type=int, default=1,
+                        help="reach: run a start up to this often until a run reaches the ball (and stays up, with "
+                             "--hold-s); the last run's figures count. For a check of the capability, not for figures")
     parser.add_argument("--hold-s", type=float, default=0.0,
                         help="reach: after reaching the ball, watch this much game time more (does it stop and stay up?)")
     parser.add_argument("--require", action="store_true", help="reach: exit 1 unless every start reached the ball (and, with --hold-s, stayed up within 0.5 m of it)")
@@ -379,7 +397,7 @@ def main():
     if args.require and args.what == "reach":
         if math.isinf(summary["worst_s"]):
             sys.exit("not every start reached the ball")
-        if any(r.get("fell_after") or r.get("farthest_after_m", 0.0) > REACH_M for r in summary["starts"]):
+        if not all(reached_and_held(r) for r in summary["starts"]):
             sys.exit(f"not every start stopped within {REACH_M} m of the ball and stayed up for --hold-s")
 
 

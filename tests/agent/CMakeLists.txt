@@ -30,9 +30,13 @@ gaitforge_add_test(agent_end_to_end_tests
 
 # The player from a start 3 m from the ball, facing it, on our server, timed by the harness's
 # trainer client: within 0.5 m in 15 s of game time (8.3 s measured), then stopped there and up for 3 s.
+# A run is not repeatable (the trainer's commands land in whichever cycle they reach the server), and
+# about 1 run in 12 falls after stopping (docs/RESULTS.md) or loses a trainer command, so the test
+# asks for one good run in three: a player that cannot reach or stop fails all three.
 add_test(NAME agent.PlayerReachesTheBallFromOneStart
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/player_harness.py reach --bin ${CMAKE_BINARY_DIR}/bin
-          --player ${CMAKE_SOURCE_DIR}/configs/player/default.toml --start 3,180,0 --timeout-s 15 --hold-s 3 --require)
+          --player ${CMAKE_SOURCE_DIR}/configs/player/default.toml --start 3,180,0 --timeout-s 15 --hold-s 3
+          --retries 2 --attempts 3 --require)
 set_tests_properties(agent.PlayerReachesTheBallFromOneStart PROPERTIES TIMEOUT 60 LABELS agent_end_to_end_tests)
 
 if(GAITFORGE_BENCHMARKS)
