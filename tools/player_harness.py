@@ -42,6 +42,10 @@ REACH_M = 0.5
 # A trainer move counts as carried out when the torso is this close to where it was sent.
 MOVED_WITHIN_M = 0.2
 MOVE_TRIES = 3
+# How long a trainer command may take to show, in frames and in wall time: a sync-mode server runs
+# 25 frames in about 30 ms, less than a loaded machine may take to carry a command to it.
+MOVE_WAIT_FRAMES = 25
+MOVE_WAIT_S = 2.0
 BALL = (0.0, 0.0)
 # (distance m, direction of the robot from the ball deg, robot's heading relative to facing the ball deg)
 STARTS = [  # the first is the target start
@@ -186,13 +190,15 @@ def reach_one(args, start, log):
                 where += f", the ball at {frame['ball'][:2]}" if "ball" in frame else ", no ball"
                 where += f", play mode {frame['pm']}"
                 raise RuntimeError(f"the trainer's move to ({x:.2f}, {y:.2f}) was not carried out in {moves} tries ({where})")
-            watch.send("(playMode PlayOn)")  # again: a trainer command can be lost (seen on ours and on rcssserver3d)
+            watch.send("(playMode PlayOn)")  # again: rcssserver3d was seen to ignore one now and then
             # The trainer's rotation 0 faces +y (the body's forward axis); ours 0 faces +x.
             watch.send(f"(agent (team Left) (unum 1) (move {x:.4f} {y:.4f} 0.4 {heading_deg - 90.0:.4f}))")
             watch.send(f"(ball (pos {BALL[0]} {BALL[1]} 0.042) (vel 0 0 0))")
             moves += 1
-            for _ in range(25):
+            sent_at, frames_seen = time.monotonic(), 0
+            while frames_seen < MOVE_WAIT_FRAMES or time.monotonic() - sent_at < MOVE_WAIT_S:
                 frame = watch.next()
+                frames_seen += 1
                 robot = own_robot(frame, 1)
                 if (frame["pm"] == "PlayOn" and robot is not None and "ball" in frame
                         and math.hypot(robot["torso"][0] - x, robot["torso"][1] - y) <= MOVED_WITHIN_M
