@@ -258,7 +258,7 @@ TEST_F(AgentEndToEnd, TheShippedGetupMotionGetsUpFromTheFront) {
 TEST_F(AgentEndToEnd, TheShippedGetupsOfOtherRobotTypesGetUp) {
   const std::vector<std::pair<std::string, std::string>> motions{
       {"getup-front-type1.toml", "1"}, {"getup-front-type1.toml", "3"}, {"getup-front-type1.toml", "4"},
-      {"getup-back-type1.toml", "1"}, {"getup-back-type3.toml", "3"}};
+      {"getup-back-type1.toml", "1"}, {"getup-back-type3.toml", "3"}, {"getup-back-type4.toml", "4"}};
   for (const auto& [motion, type] : motions) {
     if (&motion != &motions.front().first) restart_server();
     ASSERT_EQ(run_agent(fs::path(GAITFORGE_SOURCE_DIR) / "configs" / "motions" / motion, {"--type", type}), 0)
