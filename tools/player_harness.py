@@ -9,7 +9,8 @@
   game:  11 agents of one team (started 0.5 s apart, beamed to a formation before kick-off),
          kick-off by the trainer, then --game-s seconds of real time; prints for every player
          the longest time it lay on the ground (torso up axis > 60 deg from vertical or its
-         centre below 0.2 m, as the fitness's fall) and how often it fell.
+         centre below 0.2 m, as the fitness's fall) and how often it fell; --json also lists each
+         spell on the ground (game time it began, its length).
 
 Our server by default; --server-command runs another one (e.g. a real rcssserver3d), started by
 the harness for each run, as tools/bench-carry-over.py does: {agent_port} and {monitor_port} in it
@@ -24,6 +25,7 @@ and sent again (up to 3 times) when the robot is not where it was sent.
   /usr/bin/python3 tools/player_harness.py game [--bin build/bin] [--seed 1] [--game-s 120] [--json out.json]
 """
 import argparse
+import contextlib
 import importlib.util
 import json
 import math
@@ -308,10 +310,12 @@ def game(args):
     agents = []
     watch = None
     try:
-        with open(args.agent_log, "w") as log:
+        with contextlib.ExitStack() as logs:
             watch = Watch(args.bin, monitor_port)
             frames = []
+            shared_log = None if "{unum}" in args.agent_log else logs.enter_context(open(args.agent_log, "w"))
             for unum in range(1, 12):  # 0.5 s apart: robots spawned in one cycle overlap (docs/RESULTS.md)
+                log = shared_log or logs.enter_context(open(args.agent_log.replace("{unum}", str(unum)), "w"))
                 agents.append(start_agent(args, agent_port, unum, formation(unum), False, log))
                 end = time.monotonic() + 0.5
                 while time.monotonic() < end:
@@ -331,6 +335,7 @@ def game(args):
             on_ground_since = {}
             longest = {u: 0.0 for u in range(1, 12)}
             falls = {u: 0 for u in range(1, 12)}
+            spells = {u: [] for u in range(1, 12)}  # [game time it went down, s on the ground]
             modes = set()
             start_wall = time.monotonic()
             start_t = None
@@ -346,12 +351,14 @@ def game(args):
                         if unum not in on_ground_since:
                             on_ground_since[unum] = t
                             falls[unum] += 1
+                            spells[unum].append([round(t, 2), 0.0])
                         longest[unum] = max(longest[unum], t - on_ground_since[unum])
+                        spells[unum][-1][1] = round(t - on_ground_since[unum], 2)
                     else:
                         on_ground_since.pop(unum, None)
             game_s = t - start_t
-        players = [{"unum": u, "type": robot_type(u), "falls": falls[u], "longest_on_ground_s": round(longest[u], 2)}
-                   for u in range(1, 12)]
+        players = [{"unum": u, "type": robot_type(u), "falls": falls[u], "longest_on_ground_s": round(longest[u], 2),
+                    "on_ground": spells[u]} for u in range(1, 12)]
         for p in players:
             print(f"player {p['unum']:2d} (type {p['type']}): {p['falls']} falls, longest on the ground {p['longest_on_ground_s']:.2f} s")
         worst = max(p["longest_on_ground_s"] for p in players)
@@ -392,7 +399,8 @@ def main():
                         help="take {agent_port}/{monitor_port} from these ports (default: any free port)")
     parser.add_argument("--server-start-s", type=float, default=20.0,
                         help="seconds --server-command's agent port may take to accept")
-    parser.add_argument("--agent-log", default=os.devnull, help="the agents' stderr goes here")
+    parser.add_argument("--agent-log", default=os.devnull,
+                        help="the agents' stderr goes here (game: {unum} in it gives each agent its own file)")
     parser.add_argument("--verbose-agents", action="store_true", help="the agents log their state changes (-v)")
     parser.add_argument("--json", help="write the figures here")
     args = parser.parse_args()
