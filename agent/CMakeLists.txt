@@ -24,6 +24,7 @@ add_library(gaitforge_agent
   src/trial.cpp
   src/agent_program.cpp
   src/ball_sight.cpp
+  src/teammate_sight.cpp
   src/head_aim.cpp
   src/body_motion.cpp
   src/player_file.cpp

@@ -15,6 +15,16 @@ double wrap_deg(double angle_deg) { return std::remainder(angle_deg, 360.0); }
 
 }  // namespace
 
+Eigen::Vector3d camera_to_torso_m(const protocol::Polar& pol, double neck_yaw_deg, double head_pitch_deg) {
+  // Head frame: x right, y forward (the camera's axis), z up; theta positive to the left.
+  const double theta = pol.horizontal_deg * kRadPerDeg;
+  const double phi = pol.vertical_deg * kRadPerDeg;
+  const Eigen::Vector3d in_head = pol.distance_m * Eigen::Vector3d(-std::cos(phi) * std::sin(theta), std::cos(phi) * std::cos(theta), std::sin(phi));
+  // Head pitch turns about the right axis (positive looks up), neck yaw about up (positive left).
+  return Eigen::AngleAxisd(neck_yaw_deg * kRadPerDeg, Eigen::Vector3d::UnitZ()) *
+         Eigen::AngleAxisd(head_pitch_deg * kRadPerDeg, Eigen::Vector3d::UnitX()) * in_head;
+}
+
 void BallSight::see(const protocol::Vision& vision, double neck_yaw_deg, double head_pitch_deg, double now_s) {
   if (vision.mypos_m && vision.myorien_deg && vision.ballpos_m) {
     const double dx = (*vision.ballpos_m)[0] - (*vision.mypos_m)[0];
@@ -27,14 +37,7 @@ void BallSight::see(const protocol::Vision& vision, double neck_yaw_deg, double 
   }
   for (const protocol::SeenObject& object : vision.objects) {
     if (object.name != "B") continue;
-    // Head frame: x right, y forward (the camera's axis), z up; theta positive to the left.
-    const double theta = object.pol.horizontal_deg * kRadPerDeg;
-    const double phi = object.pol.vertical_deg * kRadPerDeg;
-    const Eigen::Vector3d in_head = object.pol.distance_m *
-                                    Eigen::Vector3d(-std::cos(phi) * std::sin(theta), std::cos(phi) * std::cos(theta), std::sin(phi));
-    // Head pitch turns about the right axis (positive looks up), neck yaw about up (positive left).
-    const Eigen::Vector3d in_torso = Eigen::AngleAxisd(neck_yaw_deg * kRadPerDeg, Eigen::Vector3d::UnitZ()) *
-                                     Eigen::AngleAxisd(head_pitch_deg * kRadPerDeg, Eigen::Vector3d::UnitX()) * in_head;
+    const Eigen::Vector3d in_torso = camera_to_torso_m(object.pol, neck_yaw_deg, head_pitch_deg);
     const double distance_m = std::hypot(in_torso.x(), in_torso.y());
     latest_ = BallEstimate{distance_m, std::atan2(-in_torso.x(), in_torso.y()) * kDegPerRad,
                            std::atan2(in_torso.z(), distance_m) * kDegPerRad, now_s};

@@ -17,8 +17,6 @@ namespace {
 constexpr double kAccSmoothing = 0.2;
 // A fallen robot counts as up again after the accelerometer has shown it upright this long.
 constexpr double kUprightAgainS = 1.0;
-// A fallen robot starts getting up once it has lain this long (the fall is over).
-constexpr double kLieBeforeGettingUpS = 0.5;
 // The head aims at the last estimate this long after the ball left the field of view.
 constexpr double kAimAtLostBallS = 0.5;
 // Standing (searching, at the ball): the body stands this long after its ramp before it moves on.
@@ -38,6 +36,16 @@ bool beam_allowed(std::string_view play_mode) {
 }
 
 }  // namespace
+
+bool lies_still_enough(double lain_s, double still_s, const GetupTiming& timing) {
+  if (lain_s + 1e-9 >= timing.lie_at_most_s) return true;
+  return lain_s + 1e-9 >= timing.lie_at_least_s && std::min(still_s, lain_s) + 1e-9 >= timing.still_for_s;
+}
+
+bool plays_front_motion(bool on_front, int failed_getups, const GetupTiming& timing, const GetupMotions& getups) {
+  const bool other_side = timing.alternate_after_failure && failed_getups % 2 == 1 && (on_front ? getups.back : getups.front);
+  return on_front != other_side;
+}
 
 std::string_view to_string(PlayerState state) {
   switch (state) {
@@ -96,15 +104,19 @@ void Player::read_percept(CycleOutput& out) {
     if (std::optional<nao::JointId> id = nao::joint_by_perceptor(joint.name)) measured_deg_[nao::index(*id)] = joint.angle_deg;
   }
   if (percept_.gyro) gyro_deg_s_ = {percept_.gyro->rate_deg_s[0], percept_.gyro->rate_deg_s[1], percept_.gyro->rate_deg_s[2]};
+  if (gyro_deg_s_.norm() >= config_.file.getup_timing.still_below_deg_s) still_since_s_ = now_s_;
   if (percept_.acc) {
     const Eigen::Vector3d acc(percept_.acc->acc_m_s2[0], percept_.acc->acc_m_s2[1], percept_.acc->acc_m_s2[2]);
     smoothed_acc_ += kAccSmoothing * (acc - smoothed_acc_);
   }
   ball_.turn(gyro_deg_s_.z(), dt_s);
+  teammates_.turn(gyro_deg_s_.z(), dt_s);
   if (body_.started()) body_.update(gyro_deg_s_.z(), dt_s);
   if (percept_.vision) {
     ball_.see(*percept_.vision, measured_deg_[nao::index(nao::JointId::neck_yaw)],
               measured_deg_[nao::index(nao::JointId::head_pitch)], now_s_);
+    teammates_.see(*percept_.vision, config_.team_name, unum_.value_or(config_.unum), measured_deg_[nao::index(nao::JointId::neck_yaw)],
+                   measured_deg_[nao::index(nao::JointId::head_pitch)], now_s_);
   }
 }
 
@@ -148,23 +160,37 @@ void Player::recover() {
   if (state_ == PlayerState::getting_up) {
     getup_.step(now_s_);
     if (!getup_.finished()) return;
+    spdlog::debug("{:.2f} s: get-up ended {} (accelerometer {:.1f} {:.1f} {:.1f} m/s^2)", now_s_, tilted_over() ? "tilted" : "upright",
+                  smoothed_acc_.x(), smoothed_acc_.y(), smoothed_acc_.z());
     if (tilted_over()) {
+      ++failed_getups_;
       enter(PlayerState::fallen);  // try again
     } else {
+      failed_getups_ = 0;
       enter(PlayerState::searching);
     }
     return;
   }
   if (!tilted_over()) {
     if (!upright_since_s_) upright_since_s_ = now_s_;
-    if (now_s_ - *upright_since_s_ >= kUprightAgainS) enter(PlayerState::searching);
+    if (now_s_ - *upright_since_s_ >= kUprightAgainS) {
+      failed_getups_ = 0;
+      enter(PlayerState::searching);
+    }
     return;
   }
   upright_since_s_.reset();
-  // Lying on the front, the body's forward axis points down: the accelerometer's y reads -g.
+  // Lying on the front, the body's forward axis points down: the accelerometer's y reads -g. A
+  // failed get-up mostly leaves the robot lying as before, where the same motion fails again.
+  const GetupTiming& timing = config_.file.getup_timing;
   const GetupMotions& getups = config_.file.getup_of_type(config_.robot_type);
-  const std::optional<KeyframeMotion>& motion = smoothed_acc_.y() < 0.0 ? getups.front : getups.back;
-  if (motion && now_s_ - state_started_at_s_ >= kLieBeforeGettingUpS) {
+  const bool on_front = smoothed_acc_.y() < 0.0;
+  const bool front_motion = plays_front_motion(on_front, failed_getups_, timing, getups);
+  const std::optional<KeyframeMotion>& motion = front_motion ? getups.front : getups.back;
+  if (motion && lies_still_enough(now_s_ - state_started_at_s_, now_s_ - still_since_s_, timing)) {
+    spdlog::debug("{:.2f} s: get-up from the {} with the {} motion (accelerometer {:.1f} {:.1f} {:.1f} m/s^2, gyro {:.0f} deg/s)", now_s_,
+                  on_front ? "front" : "back", front_motion ? "front" : "back", smoothed_acc_.x(), smoothed_acc_.y(), smoothed_acc_.z(),
+                  gyro_deg_s_.norm());
     getup_.start(*motion, now_s_, measured_deg_);
     enter(PlayerState::getting_up);
   }
@@ -181,6 +207,7 @@ void Player::play() {
   }
   if (state_ == PlayerState::waiting) {
     ball_.forget();  // a trainer or the referee may have moved robot or ball meanwhile
+    teammates_.forget();
     head_.reset(measured_deg_[nao::index(nao::JointId::neck_yaw)], measured_deg_[nao::index(nao::JointId::head_pitch)]);
     enter(PlayerState::searching);
   }
@@ -208,14 +235,20 @@ void Player::approach(const BallEstimate& ball) {
   const PlayerState toward = bearing >= 0.0 ? PlayerState::turning_left : PlayerState::turning_right;
   const double in_state_s = now_s_ - state_started_at_s_;
   const bool settled = in_state_s >= standing_after_s_ + kSettleS;
+  // Teammates nearer to the ball: stand back at their hold distance (restarting as far beyond it).
+  const int nearer = teammates_nearer_to_ball(ball, teammates_.seen(), now_s_, config_.file.teammates);
+  if (nearer != teammates_nearer_) spdlog::debug("{:.2f} s: {} teammates nearer to the ball", now_s_, nearer);
+  teammates_nearer_ = nearer;
+  const double stop_m = nearer > 0 ? hold_distance_m(nearer, config_.file.teammates) : a.stop_distance_m;
+  const double restart_m = stop_m + (a.restart_distance_m - a.stop_distance_m);
   switch (state_) {
     case PlayerState::at_ball:
-      if (settled && ball.distance_m > a.restart_distance_m) {
+      if (settled && ball.distance_m > restart_m) {
         enter(std::abs(bearing) > a.walk_within_deg ? toward : PlayerState::walking);
       }
       return;
     case PlayerState::walking:
-      if (ball.distance_m <= a.stop_distance_m) {
+      if (ball.distance_m <= stop_m) {
         enter(PlayerState::at_ball);
       } else if (std::abs(bearing) > 2.0 * a.turn_beyond_deg ||
                  (std::abs(bearing) > a.turn_beyond_deg && in_state_s >= kWalkBeforeTurningS)) {
@@ -226,14 +259,14 @@ void Player::approach(const BallEstimate& ball) {
     case PlayerState::turning_right:
       if (std::abs(bearing) <= a.walk_within_deg) {
         // Stand first: the walk ramped in from a turning pose falls.
-        enter(ball.distance_m <= a.stop_distance_m ? PlayerState::at_ball : PlayerState::searching);
+        enter(ball.distance_m <= stop_m ? PlayerState::at_ball : PlayerState::searching);
       } else if (toward != state_ && std::abs(bearing) > 2.0 * a.walk_within_deg) {
         enter(toward);  // turned past it
       }
       return;
     default:  // searching
       if (!settled) return;
-      if (ball.distance_m <= a.stop_distance_m) {
+      if (ball.distance_m <= stop_m) {
         enter(PlayerState::at_ball);
       } else {
         enter(std::abs(bearing) > a.walk_within_deg ? toward : PlayerState::walking);

@@ -58,7 +58,7 @@ Expected<PlayerFile> load_player_file(const std::filesystem::path& path) {
   if (!text.ok()) return text.error();
   const std::filesystem::path base_dir = path.parent_path();
   return read_toml<PlayerFile>(*text, path.string(), [&](const Reader& reader, const toml::table& root) {
-    reader.only_keys(root, "", {"gaits", "motions", "approach", "head"});
+    reader.only_keys(root, "", {"gaits", "motions", "getup", "approach", "head", "teammates"});
     PlayerFile file;
     const toml::node* gaits_node = root.get("gaits");
     if (gaits_node == nullptr) reader.fail(&root, "gaits", "missing");
@@ -78,6 +78,19 @@ Expected<PlayerFile> load_player_file(const std::filesystem::path& path) {
       reader.only_keys(of_type, name, {"getup_front", "getup_back"});
       file.getup[static_cast<std::size_t>(type)] = read_getups(reader, of_type, name, every_type, base_dir);
     }
+
+    const toml::table& getup = table_in(reader, root, "getup");
+    reader.only_keys(getup, "getup", {"still_below_deg_s", "still_for_s", "lie_at_least_s", "lie_at_most_s", "alternate_after_failure"});
+    GetupTiming& g = file.getup_timing;
+    g.still_below_deg_s = positive_in(reader, getup, "getup", "still_below_deg_s", g.still_below_deg_s);
+    g.still_for_s = positive_in(reader, getup, "getup", "still_for_s", g.still_for_s);
+    g.lie_at_least_s = reader.number_in(getup, "getup", "lie_at_least_s", g.lie_at_least_s);
+    if (g.lie_at_least_s < 0.0) reader.fail(getup.get("lie_at_least_s"), "getup.lie_at_least_s", "must be >= 0");
+    g.lie_at_most_s = positive_in(reader, getup, "getup", "lie_at_most_s", g.lie_at_most_s);
+    if (g.lie_at_most_s < g.lie_at_least_s) {
+      reader.fail(getup.get("lie_at_most_s"), "getup.lie_at_most_s", "must be at least lie_at_least_s");
+    }
+    g.alternate_after_failure = reader.boolean_in(getup, "getup", "alternate_after_failure", g.alternate_after_failure);
 
     const toml::table& approach = table_in(reader, root, "approach");
     reader.only_keys(approach, "approach",
@@ -105,6 +118,19 @@ Expected<PlayerFile> load_player_file(const std::filesystem::path& path) {
     h.scan_speed_deg_s = positive_in(reader, head, "head", "scan_speed_deg_s", h.scan_speed_deg_s);
     h.track_speed_deg_s = positive_in(reader, head, "head", "track_speed_deg_s", h.track_speed_deg_s);
     h.search_turn_after_s = positive_in(reader, head, "head", "search_turn_after_s", h.search_turn_after_s);
+
+    const toml::table& teammates = table_in(reader, root, "teammates");
+    reader.only_keys(teammates, "teammates", {"hold_distance_m", "hold_spacing_m", "nearer_by_m", "remember_s"});
+    TeammateSettings& t = file.teammates;
+    t.hold_distance_m = positive_in(reader, teammates, "teammates", "hold_distance_m", t.hold_distance_m);
+    if (t.hold_distance_m < a.stop_distance_m) {
+      reader.fail(teammates.get("hold_distance_m"), "teammates.hold_distance_m", "must be at least approach.stop_distance_m");
+    }
+    t.hold_spacing_m = reader.number_in(teammates, "teammates", "hold_spacing_m", t.hold_spacing_m);
+    if (t.hold_spacing_m < 0.0) reader.fail(teammates.get("hold_spacing_m"), "teammates.hold_spacing_m", "must be >= 0");
+    t.nearer_by_m = reader.number_in(teammates, "teammates", "nearer_by_m", t.nearer_by_m);
+    if (t.nearer_by_m < 0.0) reader.fail(teammates.get("nearer_by_m"), "teammates.nearer_by_m", "must be >= 0");
+    t.remember_s = positive_in(reader, teammates, "teammates", "remember_s", t.remember_s);
     return file;
   });
 }

@@ -1,5 +1,5 @@
-// The player behaviour's parts without a server: the ball from vision, the player file, and the
-// state machine fed with percepts as the server writes them.
+// The player behaviour's parts without a server: the ball and teammates from vision, the player file,
+// the get-up decisions, and the state machine fed with percepts as the server writes them.
 #include "gaitforge/agent/player.hpp"
 
 #include <cmath>
@@ -8,12 +8,15 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "gaitforge/agent/ball_sight.hpp"
 #include "gaitforge/agent/body_motion.hpp"
 #include "gaitforge/agent/player_file.hpp"
+#include "gaitforge/agent/teammate_sight.hpp"
 #include "gaitforge/protocol/percept.hpp"
 
 namespace gaitforge::agent {
@@ -67,6 +70,87 @@ TEST(AgentBallSight, GroundTruthSensesWinAndTheGyroTurnsTheEstimate) {
   EXPECT_NEAR(sight.latest()->bearing_deg, 85.0, 1e-9);  // wrapped to (-180, 180]
 }
 
+// A player entry with a head and a foot seen at (distance, horizontal deg) from the camera, level with it.
+protocol::SeenPlayer player_at(const std::string& team, int unum, double distance_m, double horizontal_deg) {
+  return {team, unum, {{"head", {distance_m, horizontal_deg, 0.0}}, {"lfoot", {distance_m, horizontal_deg, 0.0}}}};
+}
+
+TEST(AgentTeammateSight, OnlyOwnTeamsOtherPlayersCountAndTheGyroTurnsThem) {
+  protocol::Vision vision;
+  vision.players.push_back(player_at("gaitforge", 3, 0.3, 0.0));  // the robot's own feet
+  vision.players.push_back(player_at("others", 5, 2.0, 0.0));
+  vision.players.push_back(player_at("gaitforge", 7, 2.0, 10.0));
+  vision.players.push_back({"gaitforge", 8, {{"head", {2.0, 0.0, 0.0}}, {"rfoot", {2.0, 40.0, 0.0}}}});
+  TeammateSight sight;
+  sight.see(vision, "gaitforge", 3, 90.0, 0.0, 1.0);  // head turned left
+  ASSERT_EQ(sight.seen().size(), 2u);
+  EXPECT_EQ(sight.seen()[0].unum, 7);
+  EXPECT_NEAR(sight.seen()[0].bearing_deg, 100.0, 1e-9);
+  EXPECT_NEAR(sight.seen()[0].distance_m, 2.0, 1e-9);
+  EXPECT_NEAR(sight.seen()[1].bearing_deg, 110.0, 1e-9);  // the mean of its parts: 20 deg to the left of the camera
+  EXPECT_NEAR(sight.seen()[1].distance_m, 2.0 * std::cos(20.0 * std::numbers::pi / 180.0), 1e-9);
+  EXPECT_EQ(sight.seen()[0].seen_at_s, 1.0);
+  sight.turn(50.0, 1.0);
+  EXPECT_NEAR(sight.seen()[0].bearing_deg, 50.0, 1e-9);
+  vision.players = {player_at("gaitforge", 7, 1.0, 0.0)};  // a new sighting replaces the old
+  sight.see(vision, "gaitforge", 3, 0.0, 0.0, 2.0);
+  ASSERT_EQ(sight.seen().size(), 2u);
+  EXPECT_NEAR(sight.seen()[0].distance_m, 1.0, 1e-9);
+  EXPECT_EQ(sight.seen()[0].seen_at_s, 2.0);
+  sight.forget();
+  EXPECT_TRUE(sight.seen().empty());
+}
+
+TEST(AgentTeammateSight, TeammatesNearerToTheBallByTheMarginPushTheRobotBack) {
+  const TeammateSettings settings{1.5, 1.0, 0.3, 1.0};
+  const BallEstimate ball{2.0, 0.0, -20.0, 5.0};  // 2 m straight ahead
+  auto nearer = [&](const std::vector<SeenTeammate>& teammates, double now_s = 5.0) {
+    return teammates_nearer_to_ball(ball, teammates, now_s, settings);
+  };
+  // Beside the ball, `left_m` to its left: 1.8 m from it is 0.2 m nearer than us (not by the margin: both go).
+  auto beside = [](double left_m) {
+    return SeenTeammate{4, std::hypot(2.0, left_m), std::atan2(left_m, 2.0) * 180.0 / std::numbers::pi, 5.0};
+  };
+  EXPECT_EQ(nearer({}), 0);
+  EXPECT_EQ(nearer({{4, 2.0, 10.0, 5.0}}), 1);   // 0.35 m from the ball
+  EXPECT_EQ(nearer({{4, 2.0, 90.0, 5.0}}), 0);   // 2.83 m from it, to the left of us
+  EXPECT_EQ(nearer({beside(1.8)}), 0);
+  EXPECT_EQ(nearer({beside(1.65)}), 1);
+  EXPECT_EQ(nearer({{4, 2.3, 180.0, 5.0}}), 0);  // behind us
+  EXPECT_EQ(nearer({{4, 2.0, 10.0, 3.9}}), 0);   // seen too long ago
+  EXPECT_EQ(nearer({{4, 2.0, 10.0, 4.0}}), 1);   // just within remember_s
+  EXPECT_EQ(nearer({beside(1.65), {9, 2.0, -2.0, 5.0}, {6, 1.0, 0.0, 5.0}, {7, 4.0, 0.0, 5.0}}), 3);  // 7: 2 m beyond the ball
+  // The first nearer teammate: the hold distance; each further one: the spacing farther.
+  EXPECT_DOUBLE_EQ(hold_distance_m(1, settings), 1.5);
+  EXPECT_DOUBLE_EQ(hold_distance_m(3, settings), 3.5);
+}
+
+TEST(AgentPlayerGetup, ItStartsOnceTheRobotLiesStillWithinItsTimeLimits) {
+  const GetupTiming timing{10.0, 0.1, 0.2, 1.5};
+  EXPECT_FALSE(lies_still_enough(0.1, 0.1, timing));  // too soon after the fall
+  EXPECT_TRUE(lies_still_enough(0.2, 0.2, timing));
+  EXPECT_FALSE(lies_still_enough(0.5, 0.04, timing));  // still rolling
+  EXPECT_TRUE(lies_still_enough(0.5, 0.1, timing));
+  EXPECT_TRUE(lies_still_enough(1.5, 0.0, timing));    // never still: at the latest
+  EXPECT_FALSE(lies_still_enough(0.05, 3.0, GetupTiming{10.0, 0.1, 0.0, 1.5}));  // still before the fall does not count
+}
+
+TEST(AgentPlayerGetup, EverySecondRetryPlaysTheOtherSidesMotionWhenAsked) {
+  const Expected<PlayerFile> file = load_player_file(kPlayer);
+  ASSERT_TRUE(file.ok()) << file.error().message();
+  const GetupMotions& both = file->getup_of_type(0);
+  GetupTiming alternate{};
+  alternate.alternate_after_failure = true;
+  for (const bool on_front : {true, false}) {
+    EXPECT_EQ(plays_front_motion(on_front, 0, alternate, both), on_front);
+    EXPECT_EQ(plays_front_motion(on_front, 1, alternate, both), !on_front);
+    EXPECT_EQ(plays_front_motion(on_front, 2, alternate, both), on_front);
+    EXPECT_EQ(plays_front_motion(on_front, 1, GetupTiming{}, both), on_front);  // not asked
+  }
+  const GetupMotions front_only{both.front, std::nullopt};
+  EXPECT_TRUE(plays_front_motion(true, 1, alternate, front_only));  // no other motion to play
+}
+
 TEST(AgentPlayerFile, TheDefaultLoadsAndBadValuesNameFileLineAndKey) {
   const Expected<PlayerFile> file = load_player_file(kPlayer);
   ASSERT_TRUE(file.ok()) << file.error().message();
@@ -84,22 +168,24 @@ TEST(AgentPlayerFile, TheDefaultLoadsAndBadValuesNameFileLineAndKey) {
                             "\"\nturn_left = \"" + (kPlayer.parent_path() / "../gaits/turn-left-best.toml").string() +
                             "\"\nturn_right = \"" + (kPlayer.parent_path() / "../gaits/turn-right-best.toml").string() + "\"\n";
   EXPECT_TRUE(write(gaits).ok());
-  Expected<PlayerFile> bad = write(gaits + "[approach]\nstop_distance_m = 0.9\n");
-  ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.error().message().find("restart_distance_m: must be more than stop_distance_m"), std::string::npos)
-      << bad.error().message();
-  bad = write(gaits + "[approach]\nwalk_fade_s = 0\n");
-  ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.error().message().find("approach.walk_fade_s: must be > 0"), std::string::npos) << bad.error().message();
-  bad = write(gaits + "[approach]\nstop_m = 0.3\n");
-  ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.error().message().find("p.toml:6: approach.stop_m: unknown key"), std::string::npos) << bad.error().message();
-  bad = write("[gaits]\nwalk = \"nowhere.toml\"\n");
-  ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.error().message().find("gaits.walk"), std::string::npos) << bad.error().message();
-  bad = write(gaits + "[motions]\ngetup_front = \"" + (kPlayer.parent_path() / "../gaits/walk-2h-best.toml").string() + "\"\n");
-  ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.error().message().find("not a keyframe motion"), std::string::npos) << bad.error().message();
+  // Each bad file and what its error says.
+  const std::vector<std::pair<std::string, std::string>> bad_files{
+      {gaits + "[approach]\nstop_distance_m = 0.9\n", "restart_distance_m: must be more than stop_distance_m"},
+      {gaits + "[approach]\nwalk_fade_s = 0\n", "approach.walk_fade_s: must be > 0"},
+      {gaits + "[getup]\nlie_at_least_s = 2\n", "getup.lie_at_most_s: must be at least lie_at_least_s"},
+      {gaits + "[teammates]\nhold_distance_m = 0.3\n", "teammates.hold_distance_m: must be at least approach.stop_distance_m"},
+      {gaits + "[teammates]\nhold_spacing_m = -1\n", "teammates.hold_spacing_m: must be >= 0"},
+      {gaits + "[teammates]\nnearer_by_m = -0.1\n", "teammates.nearer_by_m: must be >= 0"},
+      {gaits + "[approach]\nstop_m = 0.3\n", "p.toml:6: approach.stop_m: unknown key"},
+      {"[gaits]\nwalk = \"nowhere.toml\"\n", "gaits.walk"},
+      {gaits + "[motions]\ngetup_front = \"" + (kPlayer.parent_path() / "../gaits/walk-2h-best.toml").string() + "\"\n",
+       "not a keyframe motion"},
+  };
+  for (const auto& [text, expected] : bad_files) {
+    const Expected<PlayerFile> bad = write(text);
+    ASSERT_FALSE(bad.ok()) << text;
+    EXPECT_NE(bad.error().message().find(expected), std::string::npos) << bad.error().message();
+  }
   std::filesystem::remove_all(dir);
 }
 
@@ -179,7 +265,7 @@ class AgentPlayerStates : public ::testing::Test {
 
   // One cycle; `ball` (distance, horizontal deg) is seen when given.
   CycleOutput cycle(const std::string& play_mode, std::optional<std::pair<double, double>> ball = std::nullopt,
-                    protocol::Vec3 acc = {0.0, 0.0, 9.81}) {
+                    protocol::Vec3 acc = {0.0, 0.0, 9.81}, const std::vector<protocol::SeenPlayer>& players = {}) {
     protocol::Percept p;
     time_s_ += 0.02;
     p.time_s = time_s_;
@@ -192,9 +278,13 @@ class AgentPlayerStates : public ::testing::Test {
     }
     p.acc = protocol::Accelerometer{"torso", acc};
     p.gyro = protocol::GyroRate{};
+    p.gyro->rate_deg_s = gyro_deg_s_;
     p.joints.push_back({"hj1", 0.0});
     p.joints.push_back({"hj2", 0.0});
-    if (ball) p.vision = ball_at(ball->first, ball->second, -20.0);
+    if (ball) {
+      p.vision = ball_at(ball->first, ball->second, -20.0);
+      p.vision->players = players;
+    }
     std::string frame;
     protocol::write_percept(p, frame);
     Expected<CycleOutput> out = player_->on_percept(frame);
@@ -203,6 +293,7 @@ class AgentPlayerStates : public ::testing::Test {
   }
 
   std::optional<Player> player_;
+  protocol::Vec3 gyro_deg_s_{0.0, 0.0, 0.0};
   double time_s_ = 0.0;
   bool first_gs_ = false;
 };
@@ -240,17 +331,48 @@ TEST_F(AgentPlayerStates, ItSearchesTurnsTowardTheBallWalksAndFalls) {
   // Close: at the ball.
   cycle("PlayOn", std::pair{0.15, 2.0});
   EXPECT_EQ(player_->state(), PlayerState::at_ball);
-  // Lying on the back (the accelerometer's y reads +g): fallen, then, having lain 0.5 s, the
-  // file's back get-up.
-  for (int i = 0; i < 20; ++i) cycle("PlayOn", std::nullopt, {0.0, 9.81, 0.0});
+  // Lying on the back (the accelerometer's y reads +g) and still rolling: fallen; once the gyro
+  // has read still for [getup] still_for_s, the file's back get-up.
+  const GetupTiming& timing = load_player_file(kPlayer)->getup_timing;
+  gyro_deg_s_ = {0.0, 2.0 * timing.still_below_deg_s, 0.0};
+  for (int i = 0; i < 10 && player_->state() != PlayerState::fallen; ++i) cycle("PlayOn", std::nullopt, {0.0, 9.81, 0.0});
+  ASSERT_EQ(player_->state(), PlayerState::fallen);
+  for (double t = 0.0; t < timing.lie_at_least_s + 0.1; t += 0.02) cycle("PlayOn", std::nullopt, {0.0, 9.81, 0.0});
   EXPECT_EQ(player_->state(), PlayerState::fallen);
-  for (int i = 0; i < 10; ++i) cycle("PlayOn", std::nullopt, {0.0, 9.81, 0.0});
+  gyro_deg_s_ = {0.0, 0.5 * timing.still_below_deg_s, 0.0};
+  const long still_cycles = std::lround(timing.still_for_s / 0.02);
+  for (long i = 1; i < still_cycles; ++i) cycle("PlayOn", std::nullopt, {0.0, 9.81, 0.0});
+  EXPECT_EQ(player_->state(), PlayerState::fallen);
+  cycle("PlayOn", std::nullopt, {0.0, 9.81, 0.0});
   EXPECT_EQ(player_->state(), PlayerState::getting_up);
   // A goal: hold still.
   cycle("Goal_Left");
   EXPECT_EQ(player_->state(), PlayerState::waiting);
   cycle("GameOver");
   EXPECT_TRUE(player_->done());
+}
+
+TEST_F(AgentPlayerStates, ItStandsBackWhileItSeesATeammateNearerToTheBall) {
+  cycle("BeforeKickOff");
+  first_gs_ = true;
+  cycle("BeforeKickOff");
+  cycle("PlayOn");
+  for (int i = 0; i < 100 && player_->state() != PlayerState::walking; ++i) cycle("PlayOn", std::pair{3.0, 0.0});
+  ASSERT_EQ(player_->state(), PlayerState::walking);
+  // 1.3 m from the ball (inside the hold distance, outside the stop distance): alone, it walks on.
+  const std::pair ball{1.4, 0.0};
+  for (int i = 0; i < 10; ++i) cycle("PlayOn", ball);
+  EXPECT_EQ(player_->state(), PlayerState::walking);
+  // A teammate at the ball (and one of the other team, who does not count): it stands and stays.
+  const std::vector<protocol::SeenPlayer> at_ball{player_at("gaitforge", 5, 1.4, 3.0), player_at("others", 2, 1.4, -3.0)};
+  cycle("PlayOn", ball, {0.0, 0.0, 9.81}, at_ball);
+  EXPECT_EQ(player_->state(), PlayerState::at_ball);
+  for (int i = 0; i < 200; ++i) cycle("PlayOn", ball, {0.0, 0.0, 9.81}, at_ball);
+  EXPECT_EQ(player_->state(), PlayerState::at_ball);
+  // Only the other team's player there: once the teammate is forgotten, it goes for the ball.
+  const std::vector<protocol::SeenPlayer> opponent{at_ball[1]};
+  for (int i = 0; i < 100 && player_->state() != PlayerState::walking; ++i) cycle("PlayOn", ball, {0.0, 0.0, 9.81}, opponent);
+  EXPECT_EQ(player_->state(), PlayerState::walking);
 }
 
 }  // namespace

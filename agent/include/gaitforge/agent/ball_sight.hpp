@@ -6,9 +6,15 @@
 
 #include <optional>
 
+#include <Eigen/Core>
+
 #include "gaitforge/protocol/percept.hpp"
 
 namespace gaitforge::agent {
+
+// A See reading (camera frame, polar) in the torso's frame through the neck yaw and head pitch
+// of the same percept: x right, y forward, z up, metres from the camera.
+Eigen::Vector3d camera_to_torso_m(const protocol::Polar& pol, double neck_yaw_deg, double head_pitch_deg);
 
 // The ball in the torso's horizontal frame (the torso taken as upright).
 struct BallEstimate {
