@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 #include <set>
+#include <string>
+#include <vector>
 
 #include <toml++/toml.h>
 
@@ -18,6 +20,25 @@ using namespace test;
 bool in_repo_server_built() {
   const std::string bin = GAITFORGE_BIN_DIR;
   return std::filesystem::exists(bin + "/gaitforge-server") && std::filesystem::exists(bin + "/gaitforge-agent");
+}
+
+// A shipped config (path below configs/) with its family path made absolute, so that a copy
+// outside the repo names the same family.
+std::string shipped_config_with_absolute_family(const std::string& path_in_configs) {
+  const std::string configs = std::string(GAITFORGE_SOURCE_DIR) + "/configs/";
+  std::string text = read_text(configs + path_in_configs);
+  text.replace(text.find("../families/"), 12, configs + "families/");
+  return text;
+}
+
+// tools/multi_start_trial.py on dir/params.toml through the built gaitforge-trial.
+ProgramRun run_multi_start_trial(const TempDir& dir, const std::vector<std::string>& options) {
+  std::vector<std::string> command = {"/usr/bin/python3", std::string(GAITFORGE_SOURCE_DIR) + "/tools/multi_start_trial.py",
+                                      "--params", (dir.path() / "params.toml").string(), "--fitness-out",
+                                      (dir.path() / "fitness.toml").string(), "--trial-program",
+                                      std::string(GAITFORGE_BIN_DIR) + "/gaitforge-trial"};
+  command.insert(command.end(), options.begin(), options.end());
+  return run_program(command, dir.path(), 120);
 }
 
 TEST(ga_real_run, ShortEvolutionOnTheInRepoServerLeavesTheRunFolderAndPlot) {
@@ -165,19 +186,13 @@ TEST(ga_real_run, CompareGaitsRunsEveryGaitOnOneTrial) {
 }
 
 TEST(ga_real_run, MultiStartTrialScoresTheMeanOverMovedStarts) {
-  const std::string bin = GAITFORGE_BIN_DIR;
   if (!in_repo_server_built()) GTEST_SKIP() << "gaitforge-server and gaitforge-agent are not built";
   TempDir dir;
-  const std::string source = GAITFORGE_SOURCE_DIR;
-  std::string gait = read_text(source + "/configs/gaits/walk-2h-best.toml");
-  gait.replace(gait.find("../families/"), 12, source + "/configs/families/");
+  std::string gait = shipped_config_with_absolute_family("gaits/walk-2h-best.toml");
   gait.replace(gait.find("length_s = 10.0"), 15, "length_s = 1.0");
   write_text(dir.path() / "params.toml", gait);
   const auto fitness_file = dir.path() / "fitness.toml";
-  const ProgramRun trial = run_program({"/usr/bin/python3", source + "/tools/multi_start_trial.py", "--params",
-                                        (dir.path() / "params.toml").string(), "--fitness-out", fitness_file.string(),
-                                        "--trial-program", bin + "/gaitforge-trial", "--start=0,0,0", "--start=-0.1,0.1,5"},
-                                       dir.path(), 120);
+  const ProgramRun trial = run_multi_start_trial(dir, {"--start=0,0,0", "--start=-0.1,0.1,5"});
   ASSERT_TRUE(trial.exit.success()) << trial.output;
   const toml::table fitness = toml::parse_file(fitness_file.string());
   const toml::array& each = *fitness["trial_fitness"].as_array();
@@ -191,11 +206,7 @@ TEST(ga_real_run, MultiStartTrialScoresTheMeanOverMovedStarts) {
     EXPECT_TRUE(fitness.contains(key)) << key;
   }
   // --combine worst: the same trials (deterministic), the larger fitness.
-  const ProgramRun worst = run_program({"/usr/bin/python3", source + "/tools/multi_start_trial.py", "--params",
-                                        (dir.path() / "params.toml").string(), "--fitness-out", fitness_file.string(),
-                                        "--trial-program", bin + "/gaitforge-trial", "--combine", "worst", "--start=0,0,0",
-                                        "--start=-0.1,0.1,5"},
-                                       dir.path(), 120);
+  const ProgramRun worst = run_multi_start_trial(dir, {"--combine", "worst", "--start=0,0,0", "--start=-0.1,0.1,5"});
   ASSERT_TRUE(worst.exit.success()) << worst.output;
   const toml::table worst_fitness = toml::parse_file(fitness_file.string());
   EXPECT_DOUBLE_EQ(worst_fitness["fitness"].value<double>().value(),
@@ -203,19 +214,14 @@ TEST(ga_real_run, MultiStartTrialScoresTheMeanOverMovedStarts) {
 }
 
 TEST(ga_real_run, MultiStartTrialRunsAGetupOncePerPoseSeed) {
-  const std::string bin = GAITFORGE_BIN_DIR;
   if (!in_repo_server_built()) GTEST_SKIP() << "gaitforge-server and gaitforge-agent are not built";
   TempDir dir;
   const std::string source = GAITFORGE_SOURCE_DIR;
-  std::string motion = read_text(source + "/configs/motions/getup-front.toml");
-  motion.replace(motion.find("../families/"), 12, source + "/configs/families/");
+  std::string motion = shipped_config_with_absolute_family("motions/getup-front.toml");
   motion.replace(motion.find("\"lay-down-front.toml\""), 21, "\"" + source + "/configs/motions/lay-down-front.toml\"");
   write_text(dir.path() / "params.toml", motion + "lay_down_perturb_deg = 10.0\n");
   const auto fitness_file = dir.path() / "fitness.toml";
-  const ProgramRun trial = run_program({"/usr/bin/python3", source + "/tools/multi_start_trial.py", "--params",
-                                        (dir.path() / "params.toml").string(), "--fitness-out", fitness_file.string(),
-                                        "--trial-program", bin + "/gaitforge-trial", "--pose-seed", "3", "--pose-seed", "4"},
-                                       dir.path(), 120);
+  const ProgramRun trial = run_multi_start_trial(dir, {"--pose-seed", "3", "--pose-seed", "4"});
   ASSERT_TRUE(trial.exit.success()) << trial.output;
   const toml::table fitness = toml::parse_file(fitness_file.string());
   ASSERT_EQ(fitness["trial_fitness"].as_array()->size(), 2u);
