@@ -222,7 +222,7 @@ TEST_F(AgentEndToEnd, Table1GaitRunsItsTrialAndWritesTheFitnessFile) {
 }
 
 TEST_F(AgentEndToEnd, ATurnTrialScoresItsTurnRateDriftAndFall) {
-  // The evolved left turn: 39.4 deg/s, 0.32 m from its start at most (its file's comment).
+  // The evolved left turn: 140.1 deg/s, 0.14 m from its start at most (its file's comment).
   ASSERT_EQ(run_agent(kGaits / "turn-left-best.toml"), 0) << slurp(dir_ / "agent.err");
   const toml::table f = fitness();
   const double rate_deg_s = *f["turn_rate_deg_s"].value<double>();
