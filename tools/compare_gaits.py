@@ -20,8 +20,8 @@ from pathlib import Path
 # The shipped walking gaits (configs/gaits/ also holds turns), relative to the checkout: the demo
 # compares its best gait with them and the carry-over bench runs them.
 WALKING_GAITS = [f"configs/gaits/{name}.toml" for name in
-                 ("paper-19-sym-best", "paper-19-sym-straight", "walk-2h-best", "walk-2h-feedback-best", "walk-2h-free-best",
-                  "paper-ga-walk", "curve-left", "curve-right")]
+                 ("paper-19-sym-best", "paper-19-sym-straight", "crouch-19-best", "walk-2h-best", "walk-2h-feedback-best",
+                  "walk-2h-free-best", "paper-ga-walk", "curve-left", "curve-right")]
 
 
 def trial_params(gait, length_s, start, ball):
