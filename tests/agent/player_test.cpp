@@ -333,7 +333,7 @@ TEST_F(AgentPlayerStates, ItSearchesTurnsTowardTheBallWalksAndFalls) {
   EXPECT_EQ(player_->state(), PlayerState::at_ball);
   // Lying on the back (the accelerometer's y reads +g) and still rolling: fallen; once the gyro
   // has read still for [getup] still_for_s, the file's back get-up.
-  const GetupTiming& timing = load_player_file(kPlayer)->getup_timing;
+  const GetupTiming timing = load_player_file(kPlayer)->getup_timing;  // a copy: the loaded file is a temporary
   gyro_deg_s_ = {0.0, 2.0 * timing.still_below_deg_s, 0.0};
   for (int i = 0; i < 10 && player_->state() != PlayerState::fallen; ++i) cycle("PlayOn", std::nullopt, {0.0, 9.81, 0.0});
   ASSERT_EQ(player_->state(), PlayerState::fallen);
