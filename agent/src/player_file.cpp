@@ -45,6 +45,12 @@ double positive_in(const Reader& reader, const toml::table& table, std::string_v
   return value;
 }
 
+double non_negative_in(const Reader& reader, const toml::table& table, std::string_view name, std::string_view key, double fallback) {
+  const double value = reader.number_in(table, name, key, fallback);
+  if (value < 0.0) reader.fail(table.get(key), Reader::qualified(name, key), "must be >= 0");
+  return value;
+}
+
 const toml::table& table_in(const Reader& reader, const toml::table& root, std::string_view key) {
   static const toml::table empty;
   const toml::node* node = root.get(key);
@@ -84,8 +90,7 @@ Expected<PlayerFile> load_player_file(const std::filesystem::path& path) {
     GetupTiming& g = file.getup_timing;
     g.still_below_deg_s = positive_in(reader, getup, "getup", "still_below_deg_s", g.still_below_deg_s);
     g.still_for_s = positive_in(reader, getup, "getup", "still_for_s", g.still_for_s);
-    g.lie_at_least_s = reader.number_in(getup, "getup", "lie_at_least_s", g.lie_at_least_s);
-    if (g.lie_at_least_s < 0.0) reader.fail(getup.get("lie_at_least_s"), "getup.lie_at_least_s", "must be >= 0");
+    g.lie_at_least_s = non_negative_in(reader, getup, "getup", "lie_at_least_s", g.lie_at_least_s);
     g.lie_at_most_s = positive_in(reader, getup, "getup", "lie_at_most_s", g.lie_at_most_s);
     if (g.lie_at_most_s < g.lie_at_least_s) {
       reader.fail(getup.get("lie_at_most_s"), "getup.lie_at_most_s", "must be at least lie_at_least_s");
@@ -126,10 +131,8 @@ Expected<PlayerFile> load_player_file(const std::filesystem::path& path) {
     if (t.hold_distance_m < a.stop_distance_m) {
       reader.fail(teammates.get("hold_distance_m"), "teammates.hold_distance_m", "must be at least approach.stop_distance_m");
     }
-    t.hold_spacing_m = reader.number_in(teammates, "teammates", "hold_spacing_m", t.hold_spacing_m);
-    if (t.hold_spacing_m < 0.0) reader.fail(teammates.get("hold_spacing_m"), "teammates.hold_spacing_m", "must be >= 0");
-    t.nearer_by_m = reader.number_in(teammates, "teammates", "nearer_by_m", t.nearer_by_m);
-    if (t.nearer_by_m < 0.0) reader.fail(teammates.get("nearer_by_m"), "teammates.nearer_by_m", "must be >= 0");
+    t.hold_spacing_m = non_negative_in(reader, teammates, "teammates", "hold_spacing_m", t.hold_spacing_m);
+    t.nearer_by_m = non_negative_in(reader, teammates, "teammates", "nearer_by_m", t.nearer_by_m);
     t.remember_s = positive_in(reader, teammates, "teammates", "remember_s", t.remember_s);
     return file;
   });
