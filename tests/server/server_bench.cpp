@@ -1,12 +1,19 @@
 // Agent-sync cycles per second with one NAO under a periodic gait: stepping the sim in-process,
 // the match without sockets (protocol work added), and the server over TCP with a minimal
-// client; plus start-up time and peak memory of the gaitforge-server program.
+// client; what a cycle's bytes cost to pass between two processes, with no work on either
+// side; plus start-up time and peak memory of the gaitforge-server program.
+#include <arpa/inet.h>
 #include <fcntl.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <signal.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
 #include <time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -15,6 +22,7 @@
 #include <benchmark/benchmark.h>
 
 #include "gaitforge/nao/joints.hpp"
+#include "gaitforge/protocol/framing.hpp"
 #include "gaitforge/sim/sim.hpp"
 #include "match.hpp"
 #include "tcp_client.hpp"
@@ -111,6 +119,157 @@ void BM_ServerSyncOverTcp(benchmark::State& state) {
   report(state, cpu_start);
 }
 BENCHMARK(BM_ServerSyncOverTcp)->Unit(benchmark::kMicrosecond)->MinTime(2.0)->UseRealTime();
+
+// A connected pair of stream sockets: loopback TCP without Nagle, as between a trial's server
+// and agent, or a Unix stream pair.
+enum class Transport { loopback_tcp, unix_stream };
+
+std::array<int, 2> connected_pair(Transport transport) {
+  std::array<int, 2> fds{-1, -1};
+  if (transport == Transport::unix_stream) {
+    if (socketpair(AF_UNIX, SOCK_STREAM, 0, fds.data()) != 0) return {-1, -1};
+    return fds;
+  }
+  const int listener = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t length = sizeof address;
+  if (bind(listener, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 || listen(listener, 1) != 0 ||
+      getsockname(listener, reinterpret_cast<sockaddr*>(&address), &length) != 0) {
+    close(listener);
+    return {-1, -1};
+  }
+  fds[0] = socket(AF_INET, SOCK_STREAM, 0);
+  if (connect(fds[0], reinterpret_cast<sockaddr*>(&address), sizeof address) == 0) fds[1] = accept(listener, nullptr, nullptr);
+  close(listener);
+  const int one = 1;
+  for (const int fd : fds) setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+  return fds;
+}
+
+bool write_all(int fd, const std::string& bytes) {
+  std::size_t sent = 0;
+  while (sent < bytes.size()) {
+    const ssize_t n = send(fd, bytes.data() + sent, bytes.size() - sent, MSG_NOSIGNAL);
+    if (n <= 0) return false;
+    sent += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// Reads exactly `n` bytes, blocking; false once the peer has closed.
+bool read_exact(int fd, std::size_t n, std::string& buffer) {
+  buffer.resize(n);
+  std::size_t got = 0;
+  while (got < n) {
+    const ssize_t r = read(fd, buffer.data() + got, n - got);
+    if (r <= 0) return false;
+    got += static_cast<std::size_t>(r);
+  }
+  return true;
+}
+
+double thread_cpu_us() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) / 1e3;
+}
+
+double cpu_us(const rusage& usage) {
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) * 1e6 +
+         static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+// The exchange of one sync-mode trial cycle, and nothing else: the "server" process sends a
+// percept, works for the length of a simulation step (a spin, its CPU left out of the figure),
+// reads the agent's frame, then, every second cycle, sends a monitor frame on a second socket;
+// the "agent" process reads them in that order and answers each percept. The frames are a real
+// cycle's (a NAO's percept and a two-cycle monitor delta under a gait, a gait frame), sent again
+// every cycle, so the CPU of both processes per cycle is what two processes pay to take turns,
+// whatever their own work. The step's length matters: a process that waits longer sleeps deeper.
+void BM_TwoProcessCycleExchange(benchmark::State& state) {
+  const auto transport = static_cast<Transport>(state.range(0));
+  const double step_cpu_us = static_cast<double>(state.range(1));
+  Match match{Settings{}};
+  const AgentId id = match.connect_agent();
+  match.agent_frame(id, "(scene rsg/agent/nao/nao.rsg)");
+  match.step();
+  match.agent_frame(id, "(init (unum 1)(teamname bench))");
+  constexpr int kCycles = 50;
+  for (int cycle = 0; cycle < kCycles; ++cycle) {
+    match.agent_frame(id, gait_frame(cycle));
+    match.step();
+    if (cycle == kCycles - 3) match.delta_monitor_frame();
+  }
+  std::string percept;
+  std::string monitor;
+  std::string action;
+  protocol::append_frame(*match.percept(id), percept);
+  protocol::append_frame(match.delta_monitor_frame(), monitor);
+  protocol::append_frame(gait_frame(kCycles), action);
+  const std::array<int, 2> agent_link = connected_pair(transport);
+  const std::array<int, 2> monitor_link = connected_pair(transport);
+  if (agent_link[1] < 0 || monitor_link[1] < 0) {
+    state.SkipWithError("no socket pair");
+    return;
+  }
+  rusage children_before{};
+  getrusage(RUSAGE_CHILDREN, &children_before);
+  const pid_t agent = fork();
+  if (agent == 0) {
+    close(agent_link[0]);
+    close(monitor_link[0]);
+    std::string in;
+    for (long cycle = 0; read_exact(agent_link[1], percept.size(), in); ++cycle) {
+      if (!write_all(agent_link[1], action)) break;
+      if (cycle % 2 == 1 && !read_exact(monitor_link[1], monitor.size(), in)) break;
+    }
+    _exit(0);
+  }
+  close(agent_link[1]);
+  close(monitor_link[1]);
+  rusage self_before{};
+  getrusage(RUSAGE_SELF, &self_before);
+  std::string in;
+  long cycle = 0;
+  double spun_us = 0;
+  for (auto _ : state) {
+    if (!write_all(agent_link[0], percept)) {
+      state.SkipWithError("the agent process went away");
+      break;
+    }
+    const double spin_start_us = thread_cpu_us();
+    while (thread_cpu_us() - spin_start_us < step_cpu_us) {
+    }
+    spun_us += thread_cpu_us() - spin_start_us;
+    if (!read_exact(agent_link[0], action.size(), in) ||
+        (cycle % 2 == 1 && !write_all(monitor_link[0], monitor))) {
+      state.SkipWithError("the agent process went away");
+      break;
+    }
+    ++cycle;
+  }
+  rusage self_after{};
+  getrusage(RUSAGE_SELF, &self_after);
+  close(agent_link[0]);
+  close(monitor_link[0]);
+  int status = 0;
+  waitpid(agent, &status, 0);
+  rusage children_after{};
+  getrusage(RUSAGE_CHILDREN, &children_after);
+  const double cycles = static_cast<double>(state.iterations());
+  state.counters["both_processes_cpu_us/cycle"] = (cpu_us(self_after) - cpu_us(self_before) - spun_us +
+                                                   cpu_us(children_after) - cpu_us(children_before)) / cycles;
+  state.counters["percept_bytes"] = static_cast<double>(percept.size());
+  state.counters["monitor_bytes"] = static_cast<double>(monitor.size());
+}
+BENCHMARK(BM_TwoProcessCycleExchange)
+    ->ArgNames({"unix", "step_us"})
+    ->ArgsProduct({{static_cast<int>(Transport::loopback_tcp), static_cast<int>(Transport::unix_stream)}, {0, 230}})
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(2.0)
+    ->UseRealTime();
 
 long peak_rss_kib(pid_t pid) {
   std::ifstream status("/proc/" + std::to_string(pid) + "/status");
