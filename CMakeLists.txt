@@ -66,6 +66,7 @@ add_subdirectory(tests)
 # keep the checkout's layout under share/gaitforge (configs/..., tools/...).
 install(DIRECTORY configs DESTINATION ${CMAKE_INSTALL_DATADIR}/gaitforge)
 install(DIRECTORY tools/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gaitforge/tools USE_SOURCE_PERMISSIONS
-        FILES_MATCHING PATTERN "plot_*.py" PATTERN "compare_*.py" PATTERN "bench*" PATTERN "slurm-cluster.sh")
+        FILES_MATCHING PATTERN "plot_*.py" PATTERN "compare_*.py" PATTERN "bench*" PATTERN "slurm-cluster.sh"
+                       PATTERN "run_logs.py" PATTERN "multi_start_trial.py")
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 include(cmake/GaitforgePackage.cmake)

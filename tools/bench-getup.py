@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Get-up harness (issue 15): runs a get-up motion after the lay-down motion of its side, over
+"""Get-up harness: runs a get-up motion after the lay-down motion of its side, over
 --poses lying poses varied by perturbing every lay-down target by up to --perturb-deg (pose i
 draws with trial seed --seed + i), and prints per side the success rate, the median and worst
 get-up time (agent/README.md "Getting up": from the get-up's start until the robot is upright

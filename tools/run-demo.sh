@@ -2,7 +2,7 @@
 # The main job, from nothing: install, build, then an evolution from a random population on the
 # in-repo server (gaitforge-evolve -> gaitforge-trial -> gaitforge-server + gaitforge-agent):
 # configs/ga/demo.toml, the paper's GA in the crouch-19 family (the paper's 19 genes), at most
-# 1,000 trials of 8 s, its best gaits validated over 20 s. It prints one line per generation, the
+# 905 trials of 8 s, its best gaits validated over 20 s. It prints one line per generation, the
 # best gait as a Table-1-style table with its speed and the validation, then how the best gait
 # and the shipped gaits compare over 20 s (tools/compare_gaits.py).
 # Settings: SEED (1), WORKERS (2), OUT; POPULATION, GENERATIONS, TRIAL_S override the config.
