@@ -15,7 +15,9 @@
 # scatter, so read the ratios printed in the same run. The new build also runs as `kept`: its
 # trials on a worker's kept server (gaitforge-trial --worker), whose CPU is counted by attaching
 # perf to it (`perf stat -p`, `perf record -p`) for the trials' duration; old and new trials run
-# with a server of their own (--fresh-server where the build knows it).
+# with a server of their own (--fresh-server where the build knows it). With server_bench in the
+# new build's bin, it also prints the floor: what the walk's cycles cost to pass between two
+# processes that do nothing else.
 set -euo pipefail
 
 old_dir=${1:?old build dir}
@@ -216,6 +218,16 @@ for tag in "${tags[@]}"; do
   printf "%s: all / simulation steps = %s; syscalls per trial (strace -f -c) %s\n" "$tag" \
     "$(awk -v a="${cpu[$tag]}" -v b="$step" 'BEGIN { printf "%.2f", a / b }')" "${syscalls[$tag]}"
 done
+# The floor under any two-process trial: the same cycle's bytes passed between two processes
+# that do nothing else (server_bench's BM_TwoProcessCycleExchange over loopback TCP, with a
+# step's length of work on the server's side), times the walk's cycles.
+if [ -x "$new_dir/bin/server_bench" ]; then
+  per_cycle_us=$("$new_dir/bin/server_bench" --benchmark_filter='TwoProcessCycleExchange/unix:0/step_us:230' 2>/dev/null |
+    awk '/^BM_/ { for (i = 1; i <= NF; i++) if ($i ~ /^both_processes_cpu_us\/cycle=/) { v = $i; sub(/.*=/, "", v); print v } }')
+  step=$(ms "$(share kept gaitforge-serve gaitforge::sim::step)" "${cpu[kept]}")
+  awk -v us="$per_cycle_us" -v step="$step" 'BEGIN { ms = us * 557 / 1000;
+    printf "the bare exchange of the walk'"'"'s 557 cycles between two processes: %.1f ms = %.2f of the kept trial'"'"'s steps\n", ms, ms / step }'
+fi
 
 echo
 echo "evaluations per minute (ga_bench, wall time), rounds alternating old and new (new: on kept servers):"
