@@ -265,7 +265,7 @@ TEST_F(AgentEndToEnd, TheShippedGetupsOfOtherRobotTypesGetUp) {
         << motion << " as type " << type << ": " << slurp(dir_ / "agent.err");
     const toml::table f = fitness();
     EXPECT_EQ(f["got_up"].value<bool>(), true) << motion << " as type " << type;
-    EXPECT_LT(*f["getup_time_s"].value<double>(), 5.0) << motion << " as type " << type;  // 3.40-3.48 s when shipped
+    EXPECT_LT(*f["getup_time_s"].value<double>(), 5.0) << motion << " as type " << type;  // the get-up target's limit
     EXPECT_GT(*f["uprightness_end"].value<double>(), 0.95) << motion << " as type " << type;
   }
 }
