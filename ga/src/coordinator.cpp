@@ -25,6 +25,7 @@ std::string_view describe(StopReason reason) {
     case StopReason::fitness_goal: return "fitness goal reached";
     case StopReason::stall: return "best fitness stalled";
     case StopReason::wall_clock: return "wall-clock limit reached";
+    case StopReason::converged: return "the optimiser asks for no more genomes (converged, or every genome scored alike)";
     case StopReason::interrupted: return "interrupted";
   }
   return "?";
@@ -342,8 +343,13 @@ Expected<RunResult> Run::execute(CoordinatorState state) {
   for (;;) {
     std::optional<StopReason> reason = stop_reason(state, wall_s(at_start));
     if (!reason && context_.stop_requested()) reason = StopReason::interrupted;
+    std::vector<Genome> asked;
     if (!reason) {
-      auto realised = realise_all(state.next_generation, context_.algorithm.ask());
+      asked = context_.algorithm.ask();
+      if (asked.empty()) reason = StopReason::converged;
+    }
+    if (!reason) {
+      auto realised = realise_all(state.next_generation, asked);
       if (!realised) return realised.error();
       auto fitness = evaluate(state.next_generation, *realised);
       if (!fitness) return fitness.error();

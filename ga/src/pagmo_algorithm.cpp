@@ -186,6 +186,12 @@ class PagmoAlgorithm final : public Algorithm {
       }
     } else {
       asked_ = run_generation().lookup->requested;
+      // pagmo's algorithm stopped on its own tolerances (a population scored alike, as when every
+      // evaluation failed): where restarts are on the search starts afresh, else it has converged.
+      if (asked_.empty() && restart_stall_generations_ > 0) {
+        restart();
+        return ask();
+      }
     }
     std::vector<Genome> genomes;
     for (const Point& point : asked_) genomes.push_back(to_genome(point));

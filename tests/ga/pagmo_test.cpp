@@ -87,6 +87,30 @@ TEST(ga_pagmo_restarts, AStalledSearchStartsAgainAndTheRunKeepsItsBestAndReplays
   EXPECT_EQ(sorted_journal(dir.path() / "a"), sorted_journal(dir.path() / "b"));
 }
 
+// Every evaluation failing scores every genome alike, and pagmo's CMA-ES then stops on its own
+// tolerances, asking for nothing: the run ends there and says why (it used to record an empty
+// generation and crash); with restarts on, each such generation starts the search afresh.
+TEST(ga_pagmo_flat, APopulationScoredAlikeEndsTheRunOrRestartsTheSearch) {
+  TempDir dir;
+  SphereRun setup;
+  setup.population = 6;
+  setup.generations = 4;
+  setup.fault = "nonzero";
+  setup.fault_on = "";  // every evaluation
+  const ProgramRun ended = run_program(with_algorithm(evolve_command(write_sphere_config(dir.path(), setup), dir.path() / "a", 2), "cmaes"),
+                                       dir.path(), 60);
+  ASSERT_TRUE(ended.exit.success()) << ended.output;
+  EXPECT_NE(ended.output.find("stopped: the optimiser asks for no more genomes"), std::string::npos) << ended.output;
+  EXPECT_EQ(read_lines(dir.path() / "a" / "generations.csv").size(), 2u) << "the header and generation 0";
+
+  setup.ga_lines = "restart_stall_generations = 5";
+  const ProgramRun restarted = run_program(
+      with_algorithm(evolve_command(write_sphere_config(dir.path(), setup), dir.path() / "b", 2), "cmaes"), dir.path(), 60);
+  ASSERT_TRUE(restarted.exit.success()) << restarted.output;
+  EXPECT_EQ(read_lines(dir.path() / "b" / "generations.csv").size(), setup.generations + 1);
+  EXPECT_EQ(checkpoint_of(dir.path() / "b")["algorithm"]["restarts"].value_or(0), static_cast<std::int64_t>(setup.generations - 1));
+}
+
 // pagmo 2.18's archive of pso_gen leaves out the velocities and particle memories, so a resumed
 // PSO run continues from the restored population with fresh ones: the same up to the checkpoint,
 // its own way after it. The others resume exactly.

@@ -21,6 +21,7 @@ class Algorithm {
   virtual std::string_view name() const = 0;
   // The next population to evaluate; the first call gives the initial one. Repeating a call
   // without tell() gives the same genomes (it draws from the state saved in the checkpoint).
+  // None: the search has converged and asks for nothing more, which ends the run.
   virtual std::vector<Genome> ask() = 0;
   // The fitness of every genome of the last ask(), in its order.
   virtual void tell(std::span<const double> fitness) = 0;

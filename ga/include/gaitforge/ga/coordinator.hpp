@@ -14,7 +14,7 @@
 
 namespace gaitforge::ga {
 
-enum class StopReason { generations, fitness_goal, stall, wall_clock, interrupted };
+enum class StopReason { generations, fitness_goal, stall, wall_clock, converged, interrupted };
 std::string_view describe(StopReason reason);
 
 struct RunResult {
