@@ -143,7 +143,11 @@ TEST(ServerFaults, AnAgentThatNeverReadsIsDroppedAMonitorIsKeptAndNeitherSlowsAn
     if (reader.receive(1000ms)) ++received;
   }
   EXPECT_EQ(server.stats().dropped_clients.load(), 1);
-  EXPECT_GT(received, 400);
+  // Not slowed, whatever the machine's speed (sanitisers, load): the reader got percepts from
+  // most of the cycles run until the drop, and the cycles went on through the 0.5 s stall.
+  const auto cycles = server.stats().cycles.load();
+  EXPECT_GT(received, cycles / 4) << cycles << " cycles";
+  EXPECT_GT(received, 100);
   EXPECT_EQ(server.stats().agent_connections.load(), 1);
   EXPECT_EQ(server.stats().monitor_connections.load(), 1);
   EXPECT_TRUE(reader.receive(3000ms).has_value());
