@@ -144,7 +144,8 @@ TEST(ServerFaults, AnAgentThatNeverReadsIsDroppedAMonitorIsKeptAndNeitherSlowsAn
   }
   EXPECT_EQ(server.stats().dropped_clients.load(), 1);
   // Not slowed, whatever the machine's speed (sanitisers, load): the reader got percepts from
-  // most of the cycles run until the drop, and the cycles went on through the 0.5 s stall.
+  // at least a quarter of the cycles run until the drop (nearly all, measured), and the cycles
+  // went on through the 0.5 s stall.
   const auto cycles = server.stats().cycles.load();
   EXPECT_GT(received, cycles / 4) << cycles << " cycles";
   EXPECT_GT(received, 100);
