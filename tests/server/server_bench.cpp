@@ -32,12 +32,14 @@ namespace {
 
 constexpr std::array<const char*, 6> kLegEffectors = {"lle2", "lle3", "lle4", "lle5", "rle3", "rle4"};
 
-// CPU time of the whole process (every thread: the server's and the client's), in microseconds.
-double process_cpu_us() {
+double cpu_clock_us(clockid_t clock) {
   timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  clock_gettime(clock, &t);
   return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) / 1e3;
 }
+
+// CPU time of the whole process (every thread: the server's and the client's), in microseconds.
+double process_cpu_us() { return cpu_clock_us(CLOCK_PROCESS_CPUTIME_ID); }
 
 // Counters every cycle benchmark reports: the rate, and the CPU of all threads per cycle (on a
 // loaded machine wall time says little; CPU time is the figure to compare).
@@ -170,11 +172,7 @@ bool read_exact(int fd, std::size_t n, std::string& buffer) {
   return true;
 }
 
-double thread_cpu_us() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) / 1e3;
-}
+double thread_cpu_us() { return cpu_clock_us(CLOCK_THREAD_CPUTIME_ID); }
 
 double cpu_us(const rusage& usage) {
   return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) * 1e6 +
